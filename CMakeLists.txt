@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.18)
+project(tinydem LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TINYDEM_PORTABLE "Build without -march=native" OFF)
+option(TINYDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+  if(NOT TINYDEM_PORTABLE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+# Bitwise reproducibility: no contraction into FMA that could differ between
+# instantiations, no fast-math reassociation.
+add_compile_options(-ffp-contract=off)
+if(TINYDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+# solver/: physics only.
+file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
+add_library(tinydem_solver STATIC ${SOLVER_SOURCES})
+target_include_directories(tinydem_solver PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)
+
+# scenes/: scene files, readers and writers, the command line (cli_*.cpp and main.cpp).
+file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
+list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/main\\.cpp$")
+add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
+target_link_libraries(tinydem_scenes PUBLIC tinydem_solver tomlplusplus::tomlplusplus)
+target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/main.cpp)
+target_link_libraries(tinydem PRIVATE tinydem_scenes)
+
+# tests/
+option(TINYDEM_TESTS "Build the tests" ON)
+if(TINYDEM_TESTS)
+  find_package(Catch2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(tinydem_tests ${TEST_SOURCES})
+  target_link_libraries(tinydem_tests PRIVATE tinydem_scenes Catch2::Catch2)
+  target_compile_definitions(tinydem_tests PRIVATE TINYDEM_BINARY="$<TARGET_FILE:tinydem>")
+  add_dependencies(tinydem_tests tinydem)
+  catch_discover_tests(tinydem_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -1,0 +1,20 @@
+// The tinydem command line: one function per subcommand, each in cli_<name>.cpp.
+// They take the words after the subcommand and return the exit code; bad
+// input throws InputError (exit 2 in main).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace tinydem {
+
+using Args = std::vector<std::string>;
+
+int cli_run(const Args& args);
+int cli_scenes(const Args& args);
+
+// A scene given by path, or the name of a built-in scene ("hourglass").
+std::string resolve_scene(const std::string& name_or_path);
+// The built-in scene files, sorted by name.
+std::vector<std::string> builtin_scenes();
+
+}  // namespace tinydem

@@ -1,0 +1,43 @@
+// tinydem command line: dispatches to one function per subcommand (cli_*.cpp).
+// Bad input of any kind ends with one line on stderr and exit code 2.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "cli.hpp"
+#include "input_error.hpp"
+
+namespace {
+
+const char* const kUsage =
+    "usage: tinydem <command> [options]\n"
+    "  run SCENE [--out DIR] [--threads N] [--set section.key=value ...] [--vtk]\n"
+    "      SCENE is a scene file or a built-in scene name; DIR defaults to out/<scene name>\n"
+    "  scenes      list the built-in scenes\n"
+    "  help        this text\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  const tinydem::Args args(argv + 2, argv + argc);
+  try {
+    if (command == "run") return tinydem::cli_run(args);
+    if (command == "scenes") return tinydem::cli_scenes(args);
+    if (command == "help" || command == "--help" || command == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    throw tinydem::InputError("unknown command '" + command + "' (try: tinydem help)");
+  } catch (const tinydem::InputError& e) {
+    std::fprintf(stderr, "tinydem: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tinydem: error: %s\n", e.what());
+    return 1;
+  }
+}

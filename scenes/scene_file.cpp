@@ -1,0 +1,578 @@
+// Reads and validates scene files (TOML, parsed with toml++); see scene.hpp
+// for the data and docs of the format in the brief of read_scene.
+//
+// Every error is an InputError with one line:
+//   "<file>:<line>: <section.key>: <what was expected>"
+// A value that came from a --set override is located as "<file>: --set <text>".
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../solver/effects.hpp"
+#include "input_error.hpp"
+#include "scene.hpp"
+
+namespace tinydem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A table of the scene and the name messages use for it: "run", "particle[3]".
+struct Section {
+  const toml::table& table;
+  std::string name;
+};
+
+// An accepted interval for a number, and how to say it in a message.
+struct Range {
+  double lo, hi;
+  bool lo_open, hi_open;
+  const char* text;  // empty: any finite number
+
+  bool contains(double x) const {
+    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+};
+
+const Range kAnyNumber{-kInf, kInf, false, false, ""};
+const Range kPositive{0, kInf, true, false, "> 0"};
+const Range kNonNegative{0, kInf, false, false, ">= 0"};
+const Range kRestitution{0, 1, true, false, "in (0, 1]"};
+const Range kPoisson{-1, 0.5, true, true, "in (-1, 0.5)"};
+
+std::string one_line(std::string_view text) {
+  std::string s(text);
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& it : items) s += (s.empty() ? "" : ", ") + it;
+  return s;
+}
+
+std::string all_effect_names() {
+  std::vector<std::string> names;
+  for (unsigned k = 0; k < kEffectCount; ++k) names.push_back(effect_name(1u << k));
+  return join(names);
+}
+
+// Typed access to the parsed document with the error messages of the format.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  // "<file>:<line>" for a node read from the file, "<file>: --set <text>" for
+  // one that came from an override, plain "<file>" when there is no source.
+  std::string where(const toml::node* n) const {
+    if (!n) return file_;
+    const toml::source_region& src = n->source();
+    if (src.path && *src.path != file_) return file_ + ": " + *src.path;
+    if (src.begin.line == 0) return file_;
+    return file_ + ":" + std::to_string(src.begin.line);
+  }
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& what) const {
+    throw InputError(where(n) + ": " + key + ": " + what);
+  }
+
+  // Relative paths in a scene are relative to the scene file's directory.
+  std::string resolve(const std::string& path) const {
+    const fs::path p(path);
+    if (p.is_absolute()) return path;
+    return (fs::path(file_).parent_path() / p).string();
+  }
+
+  toml::table parse() const {
+    std::error_code ec;
+    if (!fs::exists(file_, ec)) throw InputError(file_ + ": no such file");
+    if (fs::is_directory(file_, ec)) throw InputError(file_ + ": is a directory, expected a scene file");
+    std::ifstream in(file_, std::ios::binary);
+    if (!in) throw InputError(file_ + ": cannot open the file for reading");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) throw InputError(file_ + ": cannot read the file");
+
+    toml::table root;
+    try {
+      root = toml::parse(text, file_);
+    } catch (const toml::parse_error& e) {
+      throw InputError(file_ + ":" + std::to_string(e.source().begin.line) +
+                       ": TOML syntax error: " + one_line(e.description()));
+    }
+    if (root.empty()) throw InputError(file_ + ": the file is empty: expected at least [run] and [material]");
+    return root;
+  }
+
+  // Rejects keys of s that are not in allowed, naming the ones that are.
+  void check_keys(const Section& s, const std::vector<std::string>& allowed) const {
+    for (auto&& [k, v] : s.table) {
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
+        fail(&v, s.name + "." + std::string(k.str()), "unknown key; allowed: " + join(allowed));
+    }
+  }
+
+  // The node of key in s; nullptr when it is absent and not required.
+  const toml::node* find(const Section& s, const char* key, bool required) const {
+    const toml::node* n = s.table.get(key);
+    if (!n && required) {
+      const bool entry = s.name.find('[') != std::string::npos;  // "particle[3]" vs "[material]"
+      fail(&s.table, entry ? s.name : "[" + s.name + "]", std::string("missing key '") + key + "'");
+    }
+    return n;
+  }
+
+  // --- values of nodes ---
+
+  // Integers are accepted where a number is expected (2500 as 2500.0).
+  double number(const toml::node& n, const std::string& key, const Range& range = kAnyNumber) const {
+    double x = 0;
+    if (const auto* i = n.as_integer())
+      x = static_cast<double>(i->get());
+    else if (const auto* f = n.as_floating_point())
+      x = f->get();
+    else
+      fail(&n, key, range.text[0] ? std::string("expected a number ") + range.text : "expected a number");
+    if (!std::isfinite(x)) fail(&n, key, "must be finite");
+    if (!range.contains(x)) fail(&n, key, std::string("must be ") + range.text + " (got " + format(x) + ")");
+    return x;
+  }
+
+  long long integer(const toml::node& n, const std::string& key, long long lo, long long hi = INT_MAX) const {
+    const auto* i = n.as_integer();
+    const std::string expected = "expected an integer >= " + std::to_string(lo);
+    if (!i) fail(&n, key, expected);
+    const long long x = i->get();
+    if (x < lo) fail(&n, key, expected + " (got " + std::to_string(x) + ")");
+    if (x > hi) fail(&n, key, "must be <= " + std::to_string(hi) + " (got " + std::to_string(x) + ")");
+    return x;
+  }
+
+  template <std::size_t N>
+  std::array<double, N> numbers(const toml::node& n, const std::string& key) const {
+    const toml::array* a = n.as_array();
+    const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
+    if (!a || a->size() != N) fail(&n, key, expected);
+    std::array<double, N> out{};
+    for (std::size_t k = 0; k < N; ++k) {
+      const toml::node& e = *a->get(k);
+      if (!e.is_number()) fail(&e, key, expected);
+      out[k] = number(e, key);
+    }
+    return out;
+  }
+
+  Vec3 vec3(const toml::node& n, const std::string& key) const {
+    const auto a = numbers<3>(n, key);
+    return {a[0], a[1], a[2]};
+  }
+
+  // [[lo x, lo y, lo z], [hi x, hi y, hi z]] with lo < hi in every component.
+  Box box(const toml::node& n, const std::string& key) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 2) fail(&n, key, "expected [[lo x, lo y, lo z], [hi x, hi y, hi z]]");
+    const Box b{vec3(*a->get(0), key + "[0]"), vec3(*a->get(1), key + "[1]")};
+    if (!(b.lo.x < b.hi.x && b.lo.y < b.hi.y && b.lo.z < b.hi.z))
+      fail(&n, key, "expected lo < hi in every component");
+    return b;
+  }
+
+  std::string string(const toml::node& n, const std::string& key) const {
+    const auto* s = n.as_string();
+    if (!s) fail(&n, key, "expected a string");
+    return s->get();
+  }
+
+  // --- keys of sections; fallback = nullopt means the key is required ---
+
+  double number(const Section& s, const char* key, const Range& range,
+                std::optional<double> fallback = std::nullopt) const {
+    const toml::node* n = find(s, key, !fallback);
+    return n ? number(*n, s.name + "." + key, range) : *fallback;
+  }
+
+  long long integer(const Section& s, const char* key, long long lo,
+                    std::optional<long long> fallback = std::nullopt) const {
+    const toml::node* n = find(s, key, !fallback);
+    return n ? integer(*n, s.name + "." + key, lo) : *fallback;
+  }
+
+  Vec3 vec3(const Section& s, const char* key, std::optional<Vec3> fallback = std::nullopt) const {
+    const toml::node* n = find(s, key, !fallback);
+    return n ? vec3(*n, s.name + "." + key) : *fallback;
+  }
+
+  Box box(const Section& s, const char* key) const { return box(*find(s, key, true), s.name + "." + key); }
+
+ private:
+  static std::string format(double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+  }
+
+  std::string file_;
+};
+
+// --- overrides ---
+
+// "section.key=value": value is TOML; the new node keeps "--set <text>" as its
+// source path, so that validation errors about it point at the override.
+void apply_override(const Reader& r, toml::table& root, const std::string& text) {
+  const std::string origin = "--set " + one_line(text);  // messages are one line
+  auto bad = [&](const std::string& what) { throw InputError(r.file() + ": " + origin + ": " + what); };
+
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) bad("expected section.key=value");
+  const std::string lhs = trim(text.substr(0, eq));
+  const auto dot = lhs.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == lhs.size()) bad("expected section.key=value");
+  const std::string section = lhs.substr(0, dot), key = trim(lhs.substr(dot + 1));
+
+  if (section == "particle" || section == "spawn" || section == "mesh")
+    bad("[[" + section + "]] is an array of tables; --set changes only [run], [material] and [wall_material]");
+  if (section != "run" && section != "material" && section != "wall_material")
+    bad("unknown section '" + section + "'; allowed: run, material, wall_material");
+
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + text.substr(eq + 1), origin);
+  } catch (const toml::parse_error& e) {
+    bad("malformed TOML value: " + one_line(e.description()));
+  }
+  if (parsed.size() != 1 || !parsed.contains("v")) bad("expected a single TOML value after '='");
+
+  toml::node* target = root.get(section);
+  if (!target) target = &root.insert(section, toml::table{}).first->second;
+  toml::table* table = target->as_table();
+  if (!table) bad("'" + section + "' in the scene file is not a table");
+  // Move (not copy) the node: toml++ keeps the source region only on moves.
+  parsed.get("v")->visit([&](auto&& node) { table->insert_or_assign(key, std::move(node)); });
+}
+
+// --- sections ---
+
+const std::vector<std::string> kTableSections = {"run", "material", "wall_material"};
+const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh"};
+
+bool is_one_of(const std::string& s, const std::vector<std::string>& list) {
+  return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+void check_sections(const Reader& r, const toml::table& root) {
+  for (auto&& [k, v] : root) {
+    const std::string key(k.str());
+    if (is_one_of(key, kTableSections)) {
+      if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
+    } else if (!is_one_of(key, kArraySections)) {
+      r.fail(&v, key, "unknown section; allowed: [run], [material], [wall_material], [[particle]], [[spawn]], [[mesh]]");
+    }
+  }
+}
+
+std::optional<Section> table_section(const Reader& r, const toml::table& root, const std::string& name,
+                                     bool required) {
+  const toml::node* n = root.get(name);
+  if (!n) {
+    if (required) throw InputError(r.file() + ": [" + name + "]: missing table");
+    return std::nullopt;
+  }
+  return Section{*n->as_table(), name};  // check_sections made sure it is a table
+}
+
+// The entries of an array of tables, named "<name>[<index>]".
+std::vector<Section> entries(const Reader& r, const toml::table& root, const std::string& name) {
+  std::vector<Section> out;
+  const toml::node* n = root.get(name);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, name, "expected an array of tables [[" + name + "]]");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string label = name + "[" + std::to_string(i) + "]";
+    const toml::table* t = a->get(i)->as_table();
+    if (!t) r.fail(a->get(i), label, "expected a table");
+    out.push_back(Section{*t, label});
+  }
+  return out;
+}
+
+void check_readable(const Reader& r, const toml::node& n, const std::string& key, const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) r.fail(&n, key, "no such file '" + path + "'");
+  if (fs::is_directory(path, ec)) r.fail(&n, key, "'" + path + "' is a directory, expected a file");
+  if (!std::ifstream(path)) r.fail(&n, key, "cannot read '" + path + "'");
+}
+
+unsigned read_effects(const Reader& r, const Section& s) {
+  const toml::node* n = r.find(s, "effects", false);
+  if (!n) return kRotation | kSliding | kRolling | kTwisting | kDrag;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, "run.effects", "expected an array of effect names (" + all_effect_names() + ")");
+  unsigned bits = 0;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string key = "run.effects[" + std::to_string(i) + "]";
+    const std::string name = r.string(e, key);
+    const unsigned bit = effect_from_name(name);
+    if (!bit) r.fail(&e, key, "unknown effect '" + name + "'; allowed: " + all_effect_names());
+    bits |= bit;
+  }
+  return bits;
+}
+
+// [run]; returns the node of particles_file, read later (after [[particle]]).
+const toml::node* read_run(const Reader& r, const Section& s, Scene& scene) {
+  r.check_keys(s, {"duration", "frames", "dt", "gravity", "effects", "domain", "particles_file", "skin"});
+  scene.duration = r.number(s, "duration", kPositive);
+  scene.frames = static_cast<int>(r.integer(s, "frames", 1));
+  scene.dt = r.number(s, "dt", kPositive, 0.0);  // 0 = the spec's reference step
+  scene.gravity = r.vec3(s, "gravity", Vec3{0, 0, -9.81});
+  scene.effects = read_effects(r, s);
+  scene.domain = r.box(s, "domain");
+  scene.skin = r.number(s, "skin", kNonNegative, 0.0);
+  const toml::node* file = r.find(s, "particles_file", false);
+  if (file) r.string(*file, "run.particles_file");
+  return file;
+}
+
+Material read_material(const Reader& r, const Section& s) {
+  r.check_keys(s, {"density", "young", "poisson", "restitution", "sliding_friction", "rolling_friction",
+                   "twisting_friction", "viscosity"});
+  Material m;
+  m.density = r.number(s, "density", kPositive);
+  m.young = r.number(s, "young", kPositive);
+  m.poisson = r.number(s, "poisson", kPoisson);
+  m.restitution = r.number(s, "restitution", kRestitution);
+  m.sliding_friction = r.number(s, "sliding_friction", kNonNegative, 0.3);
+  m.rolling_friction = r.number(s, "rolling_friction", kNonNegative, 0.1);
+  m.twisting_friction = r.number(s, "twisting_friction", kNonNegative, 2.0 / 3.0 * m.sliding_friction);
+  m.viscosity = r.number(s, "viscosity", kNonNegative, 0.0);
+  return m;
+}
+
+// Walls share the particle material's restitution and friction (the contact
+// law takes those from the particle); only the elastic constants differ.
+Material read_wall(const Reader& r, const std::optional<Section>& s, const Material& particle) {
+  Material wall = particle;
+  if (!s) {
+    wall.young = kInf;  // rigid
+    return wall;
+  }
+  r.check_keys(*s, {"young", "poisson"});
+  wall.young = r.number(*s, "young", kPositive);
+  wall.poisson = r.number(*s, "poisson", kPoisson);
+  return wall;
+}
+
+ParticleRow read_particle(const Reader& r, const Section& s) {
+  r.check_keys(s, {"position", "radius", "velocity", "angular_velocity", "orientation"});
+  ParticleRow p;
+  p.x = r.vec3(s, "position");
+  p.R = r.number(s, "radius", kPositive);
+  p.v = r.vec3(s, "velocity", Vec3{});
+  p.w = r.vec3(s, "angular_velocity", Vec3{});
+  if (const toml::node* n = r.find(s, "orientation", false)) {
+    const auto q = r.numbers<4>(*n, s.name + ".orientation");
+    const Quat quat{q[0], q[1], q[2], q[3]};
+    if (!(norm2(quat) > 0)) r.fail(n, s.name + ".orientation", "expected a nonzero quaternion [w, x, y, z]");
+    p.q = normalized(quat);
+  }
+  return p;
+}
+
+void read_particles_file(const Reader& r, const toml::node& n, Scene& scene) {
+  const std::string path = r.resolve(r.string(n, "run.particles_file"));
+  check_readable(r, n, "run.particles_file", path);
+  ParticleTable rows;
+  try {
+    rows = read_particles_csv(path);
+  } catch (const InputError& e) {  // it names the CSV file and line; add where the scene asked for it
+    r.fail(&n, "run.particles_file", e.what());
+  }
+  scene.particles.insert(scene.particles.end(), rows.begin(), rows.end());
+}
+
+SpawnSpec read_spawn(const Reader& r, const Section& s) {
+  r.check_keys(s, {"box", "count", "radius", "velocity", "rate", "seed"});
+  SpawnSpec sp;
+  sp.box = r.box(s, "box");
+  sp.count = static_cast<int>(r.integer(s, "count", 1));
+  const toml::node* rad = r.find(s, "radius", true);
+  const std::string key = s.name + ".radius";
+  if (rad->is_array()) {
+    const auto mm = r.numbers<2>(*rad, key);
+    if (!(mm[0] > 0 && mm[0] <= mm[1])) r.fail(rad, key, "expected [min, max] with 0 < min <= max");
+    sp.r_min = mm[0];
+    sp.r_max = mm[1];
+  } else {
+    if (!rad->is_number()) r.fail(rad, key, "expected a number > 0 or [min, max]");
+    sp.r_min = sp.r_max = r.number(*rad, key, kPositive);
+  }
+  sp.velocity = r.vec3(s, "velocity", Vec3{});
+  sp.rate = static_cast<int>(r.integer(s, "rate", 1, 100));
+  const toml::node* seed = r.find(s, "seed", false);
+  if (seed) sp.seed = static_cast<std::uint64_t>(r.integer(*seed, s.name + ".seed", 0, LLONG_MAX));
+  return sp;
+}
+
+// --- mesh entries ---
+
+// Empty when the element is usable, else what is wrong with its points.
+std::string geometry_problem(const Element& e) {
+  const int n = vertex_count(e.shape);
+  double size = 0;  // the largest distance between two of its points
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) size = std::max(size, norm(e.v[i] - e.v[j]));
+  const Vec3 e1 = e.v[1] - e.v[0];
+  switch (e.shape) {
+    case Shape::Point:
+      return {};
+    case Shape::Segment:
+      return size > 0 ? "" : "the two points coincide (zero length)";
+    case Shape::Triangle:
+      return norm(cross(e1, e.v[2] - e.v[0])) > 1e-12 * size * size ? "" : "the points are collinear (zero area)";
+    case Shape::Rectangle:
+      if (norm(e.v[0] + e.v[2] - e.v[1] - e.v[3]) > 1e-9 * size)
+        return "the 4 points are not a parallelogram in cyclic order (expected v0 + v2 = v1 + v3)";
+      return norm(cross(e1, e.v[3] - e.v[0])) > 1e-12 * size * size ? "" : "the points are collinear (zero area)";
+  }
+  return {};
+}
+
+Element read_shape(const Reader& r, const Section& s, const toml::node& shape_node, double radius, int group) {
+  static const std::vector<std::string> kShapes = {"point", "segment", "triangle", "rectangle"};
+  const std::string name = r.string(shape_node, s.name + ".shape");
+  const auto it = std::find(kShapes.begin(), kShapes.end(), name);
+  if (it == kShapes.end()) r.fail(&shape_node, s.name + ".shape", "unknown shape '" + name + "'; expected " + join(kShapes));
+  Element e;
+  e.shape = static_cast<Shape>(1 + (it - kShapes.begin()));
+  e.radius = radius;
+  e.group = group;
+
+  const toml::node* pts = r.find(s, "points", true);
+  const std::string key = s.name + ".points";
+  const int n = vertex_count(e.shape);
+  const toml::array* a = pts->as_array();
+  if (!a || static_cast<int>(a->size()) != n)
+    r.fail(pts, key, "expected " + std::to_string(n) + " points [x, y, z] for a " + name);
+  for (int k = 0; k < n; ++k) e.v[k] = r.vec3(*a->get(k), key + "[" + std::to_string(k) + "]");
+  const std::string problem = geometry_problem(e);
+  if (!problem.empty()) r.fail(pts, key, problem);
+  return e;
+}
+
+std::vector<Element> read_mesh_entry_file(const Reader& r, const Section& s, const toml::node& file_node,
+                                          double radius, int group) {
+  std::vector<double> radii;
+  if (const toml::node* n = r.find(s, "radii", false)) {
+    const toml::array* a = n->as_array();
+    if (!a || a->empty()) r.fail(n, s.name + ".radii", "expected a non-empty array of numbers >= 0");
+    for (std::size_t k = 0; k < a->size(); ++k)
+      radii.push_back(r.number(*a->get(k), s.name + ".radii[" + std::to_string(k) + "]", kNonNegative));
+  }
+  const std::string key = s.name + ".file";
+  const std::string path = r.resolve(r.string(file_node, key));
+  check_readable(r, file_node, key, path);
+  try {
+    return read_mesh_file(path, radius, radii, group);
+  } catch (const InputError& e) {  // it names the mesh file and line; add where the scene asked for it
+    r.fail(&file_node, key, e.what());
+  }
+}
+
+// The mean of the distinct vertices (STL repeats shared vertices per triangle).
+Vec3 centroid(const std::vector<Element>& elements) {
+  std::vector<std::array<double, 3>> pts;
+  for (const Element& e : elements)
+    for (int k = 0; k < vertex_count(e.shape); ++k) pts.push_back({e.v[k].x, e.v[k].y, e.v[k].z});
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  Vec3 sum;
+  for (const auto& p : pts) sum += Vec3{p[0], p[1], p[2]};
+  return pts.empty() ? sum : (1.0 / static_cast<double>(pts.size())) * sum;
+}
+
+void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
+  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group"});
+  const int group = static_cast<int>(scene.mesh.groups.size());
+  const double radius = r.number(s, "radius", kNonNegative, 0.0);
+  const toml::node* shape = r.find(s, "shape", false);
+  const toml::node* file = r.find(s, "file", false);
+  if (shape && file) r.fail(file, s.name, "expected either 'shape' or 'file', not both");
+  if (!shape && !file) r.fail(&s.table, s.name, "missing key 'shape' or 'file'");
+  if (shape) {
+    if (const toml::node* n = r.find(s, "radii", false)) r.fail(n, s.name + ".radii", "only allowed with 'file'");
+  } else if (const toml::node* n = r.find(s, "points", false)) {
+    r.fail(n, s.name + ".points", "only allowed with 'shape'");
+  }
+  std::vector<Element> elements =
+      shape ? std::vector<Element>{read_shape(r, s, *shape, radius, group)} : read_mesh_entry_file(r, s, *file, radius, group);
+
+  std::string name = "mesh" + std::to_string(group);
+  const toml::node* name_node = r.find(s, "group", false);
+  if (name_node) {
+    name = r.string(*name_node, s.name + ".group");
+    if (name.empty()) r.fail(name_node, s.name + ".group", "expected a non-empty name");
+  }
+  const auto dup = std::find(scene.group_names.begin(), scene.group_names.end(), name);
+  if (dup != scene.group_names.end())
+    r.fail(name_node ? name_node : &s.table, s.name + ".group",
+           "duplicate group name '" + name + "' (also mesh[" + std::to_string(dup - scene.group_names.begin()) + "])");
+
+  MeshGroup g;
+  g.centre = centroid(elements);
+  scene.mesh.groups.push_back(g);
+  scene.group_names.push_back(name);
+  scene.mesh.elements.insert(scene.mesh.elements.end(), elements.begin(), elements.end());
+}
+
+}  // namespace
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  const Reader r(path);
+  toml::table root = r.parse();
+  for (const std::string& o : overrides) apply_override(r, root, o);
+  check_sections(r, root);
+
+  Scene scene;
+  scene.file = path;
+  scene.name = fs::path(path).stem().string();
+
+  const toml::node* particles_file = read_run(r, *table_section(r, root, "run", true), scene);
+  scene.material = read_material(r, *table_section(r, root, "material", true));
+  scene.wall = read_wall(r, table_section(r, root, "wall_material", false), scene.material);
+
+  for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s));
+  if (particles_file) read_particles_file(r, *particles_file, scene);
+  for (const Section& s : entries(r, root, "spawn")) scene.spawns.push_back(read_spawn(r, s));
+  for (const Section& s : entries(r, root, "mesh")) read_mesh_entry(r, s, scene);
+
+  if (!scene.mesh.elements.empty()) scene.effects |= kMesh;
+  if (scene.material.viscosity == 0) scene.effects &= ~kDrag;  // drag with eta = 0 would cost and do nothing
+  scene.effects = canonical_effects(scene.effects);
+  return scene;
+}
+
+}  // namespace tinydem

@@ -1,0 +1,126 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "../solver/timestep.hpp"
+
+namespace tinydem {
+
+double Spawner::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+
+void Spawner::attempt(World& world) {
+  for (int k = 0; k < spec_.rate && !done(); ++k) {
+    const double R = spec_.r_min + (spec_.r_max - spec_.r_min) * uniform();
+    Vec3 x;
+    for (int c = 0; c < 3; ++c) {
+      // Whole sphere inside the box where the box is large enough.
+      const double lo = spec_.box.lo[c] + R, hi = spec_.box.hi[c] - R;
+      x[c] = lo < hi ? lo + (hi - lo) * uniform() : 0.5 * (spec_.box.lo[c] + spec_.box.hi[c]);
+    }
+    if (!world.is_free(x, R)) continue;
+    world.add_particle(x, R, spec_.velocity);
+    ++placed_;
+  }
+}
+
+namespace {
+
+StepEstimates estimate_steps(const Scene& s) {
+  StepEstimates e;
+  e.r_min = std::numeric_limits<double>::infinity();
+  double v_max = 0;
+  for (const ParticleRow& p : s.particles) {
+    e.r_min = std::min(e.r_min, p.R);
+    e.r_max = std::max(e.r_max, p.R);
+    v_max = std::max(v_max, norm(p.v));
+  }
+  for (const SpawnSpec& sp : s.spawns) {
+    e.r_min = std::min(e.r_min, sp.r_min);
+    e.r_max = std::max(e.r_max, sp.r_max);
+    v_max = std::max(v_max, norm(sp.velocity));
+  }
+  if (!std::isfinite(e.r_min)) e.r_min = e.r_max = 0;
+  // Falling across the domain is the fastest a particle gets from gravity.
+  const double height = norm(s.domain.hi - s.domain.lo);
+  e.impact_speed = std::max(v_max, std::sqrt(2 * norm(s.gravity) * height));
+  e.dt = s.dt > 0 ? s.dt : (e.r_min > 0 ? reference_dt(e.r_min, s.material) : 0);
+  if (e.r_min <= 0) return e;
+
+  e.rayleigh = rayleigh_time(e.r_min, s.material);
+  // The shortest contact: the smallest particle on the stiffest partner.
+  const double m = sphere_mass(s.material.density, e.r_min);
+  const bool walls = !s.mesh.elements.empty();
+  const double E_eff = walls ? effective_young(s.material, s.wall) : effective_young(s.material, s.material);
+  const double m_eff = walls ? m : m / 2, R_eff = walls ? e.r_min : e.r_min / 2;
+  if (e.impact_speed > 0) e.contact_time = hertz_contact_time(m_eff, R_eff, E_eff, e.impact_speed);
+
+  auto say = [&](const std::string& text) { e.warnings.push_back(text); };
+  std::ostringstream os;
+  if (e.dt > 0.5 * e.rayleigh) {
+    os << "dt = " << e.dt << " s exceeds half the Rayleigh time (" << e.rayleigh << " s): expect instability";
+    say(os.str());
+    os.str("");
+  }
+  if (e.contact_time > 0 && e.dt > e.contact_time / 20) {
+    os << "dt = " << e.dt << " s resolves the shortest contact (" << e.contact_time << " s at "
+       << e.impact_speed << " m/s) with fewer than 20 steps";
+    say(os.str());
+    os.str("");
+  }
+  if (e.impact_speed * e.dt > 0.2 * e.r_min) {
+    os << "a particle at " << e.impact_speed << " m/s moves " << e.impact_speed * e.dt / e.r_min
+       << " of the smallest radius per step: it may tunnel";
+    say(os.str());
+  }
+  return e;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene) : scene_(scene) {
+  estimates_ = estimate_steps(scene_);
+  WorldConfig c;
+  c.material = scene_.material;
+  c.wall = scene_.wall;
+  c.gravity = scene_.gravity;
+  c.dt = estimates_.dt;
+  c.effects = scene_.effects;
+  c.domain = scene_.domain;
+  c.skin = scene_.skin;
+  c.radius_min = estimates_.r_min;
+  c.radius_max = estimates_.r_max;
+  world_ = std::make_unique<World>(c, scene_.mesh);
+  for (const ParticleRow& p : scene_.particles) world_->add_particle(p.x, p.R, p.v, p.w, p.q);
+  for (const SpawnSpec& sp : scene_.spawns) spawners_.emplace_back(sp);
+  total_steps_ = estimates_.dt > 0 ? std::max<std::int64_t>(1, std::llround(scene_.duration / estimates_.dt)) : 0;
+}
+
+std::int64_t Simulation::frame_step(int k) const {
+  return static_cast<std::int64_t>((static_cast<__int128>(total_steps_) * k) / scene_.frames);
+}
+
+void Simulation::advance_to(std::int64_t step) {
+  while (world_->step_count() < step) {
+    for (Spawner& s : spawners_)
+      if (!s.done()) s.attempt(*world_);
+    world_->step();
+  }
+}
+
+ParticleTable Simulation::table() const {
+  const Particles& p = world_->particles();
+  std::vector<std::uint32_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+  ParticleTable rows(p.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t i = order[k];
+    rows[k] = {p.x[i], p.R[i], p.v[i], p.q[i], p.w[i]};
+  }
+  return rows;
+}
+
+}  // namespace tinydem

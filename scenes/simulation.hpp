@@ -1,0 +1,64 @@
+// A run of a scene: the World built from it, the spawners that pour
+// particles in, and the schedule of steps and frames.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../solver/world.hpp"
+#include "particle_table.hpp"
+#include "scene.hpp"
+
+namespace tinydem {
+
+// Pours one [[spawn]]'s particles: up to `rate` random attempts per step,
+// each placed only where it overlaps nothing.
+class Spawner {
+ public:
+  explicit Spawner(const SpawnSpec& spec) : spec_(spec), rng_(spec.seed) {}
+  void attempt(World& world);
+  bool done() const { return placed_ >= spec_.count; }
+  int placed() const { return placed_; }
+
+ private:
+  double uniform();  // in [0, 1), the same on every platform
+  SpawnSpec spec_;
+  std::mt19937_64 rng_;
+  int placed_ = 0;
+};
+
+struct StepEstimates {
+  double dt = 0, rayleigh = 0, contact_time = 0, impact_speed = 0;
+  double r_min = 0, r_max = 0;
+  std::vector<std::string> warnings;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  const Scene& scene() const { return scene_; }
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  const StepEstimates& estimates() const { return estimates_; }
+
+  std::int64_t total_steps() const { return total_steps_; }
+  // The step after which frame k (0..frames) is written.
+  std::int64_t frame_step(int k) const;
+  // Steps (with spawning) until the world has made `step` steps.
+  void advance_to(std::int64_t step);
+
+  // The particles in id order, for writers.
+  ParticleTable table() const;
+
+ private:
+  Scene scene_;
+  std::unique_ptr<World> world_;
+  std::vector<Spawner> spawners_;
+  StepEstimates estimates_;
+  std::int64_t total_steps_ = 0;
+};
+
+}  // namespace tinydem

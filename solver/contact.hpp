@@ -1,0 +1,157 @@
+// The contact law of spec sections 3-6: viscoelastic Hertz-Mindlin with
+// sliding, rolling and twisting friction and spring history. A free function
+// fed plain structs, templated on the effect set: an effect that is off has
+// none of its arithmetic and none of its history traffic.
+#pragma once
+#include <cmath>
+
+#include "effects.hpp"
+#include "material.hpp"
+#include "vec3.hpp"
+
+namespace tinydem {
+
+// Geometry of one contact (spec section 3).
+struct ContactGeometry {
+  Vec3 n;              // unit normal, from j towards i
+  double delta = 0;    // overlap, > 0
+  double r_i = 0, r_j = 0;   // lever arms R - delta/2
+  double R_eff = 0;    // R*
+  double R_roll = 0;   // 1/(1/r_i + 1/r_j)
+  double m_eff = 0;    // m*
+};
+
+// Spring displacements carried from step to step; only the ones of the
+// active effects are read or written.
+struct ContactSprings {
+  Vec3* u_s = nullptr;
+  Vec3* u_r = nullptr;
+  double* u_t = nullptr;
+};
+
+// What body i receives; body j (a particle) receives -F and T_j.
+struct ContactResult {
+  Vec3 F;
+  Vec3 T_i;
+  Vec3 T_j;
+};
+
+// Step 1 of section 6: turn a spring into the current tangent plane, keeping
+// its length. A spring that has become parallel to n (or is zero) is zeroed.
+inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
+  const double len2 = norm2(u);
+  if (len2 == 0.0) return u;
+  const Vec3 t = u - dot(u, n) * n;
+  const double t2 = norm2(t);
+  if (t2 == 0.0) return {};
+  return std::sqrt(len2 / t2) * t;
+}
+
+// Coulomb limit on a trial friction force f with spring u, stiffness k and
+// dashpot c on velocity vel (step 4 of section 6).
+inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
+  const double f2 = norm2(f);
+  if (f2 > limit * limit) {
+    f = (limit / std::sqrt(f2)) * f;
+    u = (-1.0 / k) * (f + c * vel);
+  }
+}
+
+// dv = v_i - v_j (for a wall, v_j is its surface velocity at the contact);
+// w_i, w_j the angular velocities (zero for a static wall).
+template <class Fx>
+inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
+                                   const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs) {
+  const Vec3& n = g.n;
+  const double a = std::sqrt(g.R_eff * g.delta);  // contact radius
+  const double k_n = 4.0 / 3.0 * law.E_eff * a;
+  const double c_n = law.beta * std::sqrt(5.0 * g.m_eff * k_n);
+
+  Vec3 v = dv;
+  if constexpr (Fx::rotation) v += cross(n, g.r_i * w_i + g.r_j * w_j);
+  const double v_n = dot(v, n);
+  const double F_n_scalar = k_n * g.delta - c_n * v_n;
+  const double F_n_abs = std::fabs(F_n_scalar);
+
+  ContactResult out;
+  out.F = F_n_scalar * n;
+
+  [[maybe_unused]] double k_s = 0, c_s = 0;
+  if constexpr (Fx::sliding || Fx::twisting) {
+    k_s = 8.0 * law.G_eff * a;
+    c_s = law.shear_damping * c_n;
+  }
+
+  if constexpr (Fx::sliding) {
+    const Vec3 v_s = v - v_n * n;
+    Vec3& u_s = *springs.u_s;
+    u_s = rotate_into_tangent_plane(u_s, n);
+    Vec3 F_s = -k_s * u_s - c_s * v_s;
+    u_s += dt * v_s;
+    coulomb_limit(F_s, u_s, law.mu_s * F_n_abs, k_s, c_s, v_s);
+    out.F += F_s;
+    if constexpr (Fx::rotation) {
+      const Vec3 t = cross(F_s, n);  // T_s = r_i F_s x n on i, r_j F_s x n on j
+      out.T_i = g.r_i * t;
+      out.T_j = g.r_j * t;
+    }
+  }
+
+  if constexpr (Fx::rolling || Fx::twisting) {
+    const Vec3 w_rel = w_i - w_j;
+    if constexpr (Fx::rolling) {
+      const Vec3 v_r = g.R_roll * cross(w_rel, n);
+      Vec3& u_r = *springs.u_r;
+      u_r = rotate_into_tangent_plane(u_r, n);
+      Vec3 F_r = -k_n * u_r - c_n * v_r;  // k_r = k_n, c_r = c_n
+      u_r += dt * v_r;
+      coulomb_limit(F_r, u_r, law.mu_r * F_n_abs, k_n, c_n, v_r);
+      const Vec3 T_r = g.R_eff * cross(n, F_r);
+      out.T_i += T_r;
+      out.T_j -= T_r;
+    }
+    if constexpr (Fx::twisting) {
+      const double v_t = g.R_eff * dot(w_rel, n);
+      double& u_t = *springs.u_t;
+      double F_t = -k_s * u_t - c_s * v_t;  // k_t = k_s, c_t = c_s
+      u_t += dt * v_t;
+      const double limit = law.mu_t * F_n_abs;
+      if (std::fabs(F_t) > limit) {
+        F_t = std::copysign(limit, F_t);
+        u_t = -(F_t + c_s * v_t) / k_s;
+      }
+      const Vec3 T_t = (g.R_eff * F_t) * n;
+      out.T_i += T_t;
+      out.T_j -= T_t;
+    }
+  }
+  return out;
+}
+
+// Elastic energy stored in one contact (spec section 10).
+inline double contact_elastic_energy(const ContactGeometry& g, const ContactLaw& law, const Vec3& u_s,
+                                     const Vec3& u_r, double u_t) {
+  const double a = std::sqrt(g.R_eff * g.delta);
+  const double k_n = 4.0 / 3.0 * law.E_eff * a;
+  const double k_s = 8.0 * law.G_eff * a;
+  return 0.4 * k_n * g.delta * g.delta + 0.5 * k_s * norm2(u_s) + 0.5 * k_n * norm2(u_r) + 0.5 * k_s * u_t * u_t;
+}
+
+// Geometry of particle i against a body at c with radius R_j (a particle
+// centre, or the closest point of a mesh element). Returns false when they
+// do not touch. Coincident centres get the normal fallback_n (never NaN).
+inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& fallback_n,
+                             ContactGeometry& g) {
+  const Vec3 d = x_i - c;
+  const double reach = R_i + R_j;
+  const double dist2 = norm2(d);
+  if (dist2 >= reach * reach) return false;
+  const double dist = std::sqrt(dist2);
+  g.n = dist > 0 ? (1.0 / dist) * d : fallback_n;
+  g.delta = reach - dist;
+  g.r_i = R_i - 0.5 * g.delta;
+  g.r_j = R_j - 0.5 * g.delta;
+  return true;
+}
+
+}  // namespace tinydem

@@ -1,0 +1,61 @@
+// Conserved and monitored quantities (spec section 10).
+#include <algorithm>
+
+#include "contact.hpp"
+#include "world.hpp"
+
+namespace tinydem {
+
+Energies World::energies() const {
+  Energies e;
+  const std::size_t n = p_.size();
+  e.particles = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = p_.mass(i);
+    e.kinetic += 0.5 * m * norm2(p_.v[i]);
+    if (cfg_.effects & kRotation) e.rotational += 0.5 * p_.inertia(i) * norm2(p_.w[i]);
+    e.potential -= m * dot(cfg_.gravity, p_.x[i]);
+  }
+  auto spring = [](const auto& u, std::size_t k) { return u.empty() ? decltype(u[0]){} : u[k]; };
+  const Vec3 up{0, 0, 1};
+  for (std::size_t i = 0; i < pairs_.rows() && i < n; ++i) {
+    for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const std::uint32_t j = pairs_.other[k];
+      ContactGeometry g;
+      if (!contact_geometry(p_.x[i], p_.R[i], p_.x[j], p_.R[j], up, g)) continue;
+      g.R_eff = p_.R[i] * p_.R[j] / (p_.R[i] + p_.R[j]);
+      e.elastic += contact_elastic_energy(g, law_pp_, spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
+      e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(p_.R[i], p_.R[j]));
+      ++e.contacts;
+    }
+  }
+  if (cfg_.effects & kMesh) {
+    for (std::size_t i = 0; i < mesh_pairs_.rows() && i < n; ++i) {
+      for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
+        const Element& el = mesh_.elements[mesh_pairs_.other[k]];
+        ContactGeometry g;
+        if (!contact_geometry(p_.x[i], p_.R[i], closest_point(el, p_.x[i]), el.radius, face_normal(el), g)) continue;
+        g.R_eff = p_.R[i];
+        e.elastic += contact_elastic_energy(g, law_pw_, spring(mesh_pairs_.u_s, k), spring(mesh_pairs_.u_r, k),
+                                            spring(mesh_pairs_.u_t, k));
+        e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / p_.R[i]);
+        ++e.contacts;
+      }
+    }
+  }
+  return e;
+}
+
+Vec3 World::momentum() const {
+  Vec3 P;
+  for (std::size_t i = 0; i < p_.size(); ++i) P += p_.mass(i) * p_.v[i];
+  return P;
+}
+
+Vec3 World::angular_momentum() const {
+  Vec3 L;
+  for (std::size_t i = 0; i < p_.size(); ++i) L += p_.mass(i) * cross(p_.x[i], p_.v[i]) + p_.inertia(i) * p_.w[i];
+  return L;
+}
+
+}  // namespace tinydem

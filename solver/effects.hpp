@@ -1,0 +1,44 @@
+// The effects a scene can switch on. The contact kernel and the integrator
+// are templates over an effect set: code for an effect that is off is not
+// compiled into the instantiation a run uses (dispatch happens once per run).
+#pragma once
+#include <string>
+
+namespace tinydem {
+
+enum Effect : unsigned {
+  kRotation = 1u << 0,  // torques, angular velocity, orientation
+  kSliding = 1u << 1,   // tangential spring-dashpot with Coulomb limit
+  kRolling = 1u << 2,   // rolling resistance (needs rotation)
+  kTwisting = 1u << 3,  // twisting resistance (needs rotation)
+  kDrag = 1u << 4,      // Stokes drag
+  kMesh = 1u << 5,      // particle-mesh contacts
+};
+
+constexpr unsigned kAllEffects = kRotation | kSliding | kRolling | kTwisting | kDrag | kMesh;
+constexpr unsigned kEffectCount = 6;
+
+// Rolling and twisting act through torques only: without rotation they are off.
+constexpr unsigned canonical_effects(unsigned e) {
+  e &= kAllEffects;
+  if (!(e & kRotation)) e &= ~(kRolling | kTwisting);
+  return e;
+}
+
+template <unsigned E>
+struct Effects {
+  static constexpr unsigned bits = E;
+  static constexpr bool rotation = E & kRotation;
+  static constexpr bool sliding = E & kSliding;
+  static constexpr bool rolling = (E & kRolling) && rotation;
+  static constexpr bool twisting = (E & kTwisting) && rotation;
+  static constexpr bool drag = E & kDrag;
+  static constexpr bool mesh = E & kMesh;
+};
+
+// "rotation", "sliding", ... -> bit; 0 for an unknown name.
+unsigned effect_from_name(const std::string& name);
+const char* effect_name(unsigned bit);
+std::string effects_to_string(unsigned e);
+
+}  // namespace tinydem

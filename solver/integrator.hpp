@@ -1,0 +1,27 @@
+// Semi-implicit Euler and the quaternion update (spec sections 2 and 7).
+#pragma once
+#include "quat.hpp"
+#include "vec3.hpp"
+
+namespace tinydem {
+
+// v <- v + dt a, then x <- x + dt v (the new v). a_ext = g + F/m; drag adds -gamma_v v.
+template <class Fx>
+inline void advance_translation(Vec3& x, Vec3& v, const Vec3& a_ext, double gamma_v, double dt) {
+  Vec3 a = a_ext;
+  if constexpr (Fx::drag) a -= gamma_v * v;
+  v += dt * a;
+  x += dt * v;
+}
+
+// q <- D(dt^2 alpha / 4) D(dt w / 2) q with the old w, then w <- w + dt alpha.
+// alpha_ext = T/I; drag adds -gamma_w w with gamma_w = 10/3 gamma_v.
+template <class Fx>
+inline void advance_rotation(Quat& q, Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {
+  Vec3 alpha = alpha_ext;
+  if constexpr (Fx::drag) alpha -= (10.0 / 3.0 * gamma_v) * w;
+  q = normalized(half_angle_rotation((0.25 * dt * dt) * alpha) * (half_angle_rotation(0.5 * dt * w) * q));
+  w += dt * alpha;
+}
+
+}  // namespace tinydem

@@ -1,0 +1,44 @@
+// Materials and the pairwise constants of the contact law (spec section 4).
+#pragma once
+#include <limits>
+
+namespace tinydem {
+
+struct Material {
+  double density = 2500;      // rho, kg/m^3
+  double young = 1e8;         // E, Pa (infinity for a rigid wall)
+  double poisson = 0.3;       // nu
+  double restitution = 0.5;   // e_n in (0, 1]
+  double sliding_friction = 0.3;   // mu_s
+  double rolling_friction = 0.1;   // mu_r
+  double twisting_friction = 0.2;  // mu_t
+  double viscosity = 0.0;     // eta of the surrounding fluid, Pa s (Stokes drag)
+
+  double shear_modulus() const { return young / (2 * (1 + poisson)); }
+  bool rigid() const { return young == std::numeric_limits<double>::infinity(); }
+};
+
+// E* = 1 / ((1-nu_1^2)/E_1 + (1-nu_2^2)/E_2); an infinite E contributes nothing.
+double effective_young(const Material& a, const Material& b);
+// G* = 1 / ((2-nu_1)/G_1 + (2-nu_2)/G_2).
+double effective_shear(const Material& a, const Material& b);
+// beta = -ln(e_n) / sqrt(ln(e_n)^2 + pi^2); exactly 0 for e_n = 1.
+double damping_ratio(double restitution);
+// c_s / c_n = sqrt((1-nu) / (10 (2-nu))).
+double shear_damping_factor(double poisson);
+
+// Everything the contact kernel needs that does not depend on the geometry
+// of one contact: one of these for particle-particle, one for particle-wall.
+struct ContactLaw {
+  double E_eff = 0;     // E*
+  double G_eff = 0;     // G*
+  double beta = 0;      // damping ratio from e_n
+  double shear_damping = 0;  // c_s / c_n
+  double mu_s = 0, mu_r = 0, mu_t = 0;
+};
+
+// Particle material against another body. Friction and restitution come from
+// the particle material (the scene has one particle material).
+ContactLaw make_contact_law(const Material& particle, const Material& other);
+
+}  // namespace tinydem

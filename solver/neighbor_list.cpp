@@ -1,0 +1,151 @@
+#include "neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "effects.hpp"
+
+namespace tinydem {
+
+void PairList::size_history(unsigned effects) {
+  const std::size_t n = other.size();
+  u_s.assign((effects & kSliding) ? n : 0, Vec3{});
+  u_r.assign((effects & kRolling) ? n : 0, Vec3{});
+  u_t.assign((effects & kTwisting) ? n : 0, 0.0);
+}
+
+void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
+  const std::size_t cells = static_cast<std::size_t>(grid.count());
+  start.assign(cells + 1, 0);
+  std::vector<std::uint32_t> cell_of(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  items.resize(x.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < x.size(); ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+namespace {
+
+// Calls visit(j) for every particle j in the 27 cells around x's cell.
+template <class Visit>
+void for_neighbour_cells(const CellGrid& grid, const CellBins& bins, const Vec3& x, Visit visit) {
+  int cx, cy, cz;
+  grid.coords(x, cx, cy, cz);
+  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.nz - 1); ++z)
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
+      for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, grid.nx - 1); ++xx) {
+        const std::int64_t c = grid.index(xx, y, z);
+        for (std::uint32_t k = bins.start[c]; k < bins.start[c + 1]; ++k) visit(bins.items[k]);
+      }
+}
+
+// Two passes over rows (count, then fill) keep rows independent, so the list
+// is the same whatever the thread count; each row is then sorted.
+template <class ForEachCandidate>
+void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
+  out.start.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+    std::uint32_t count = 0;
+    candidates(std::size_t(i), [&](std::uint32_t) { ++count; });
+    out.start[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  out.other.resize(out.start[n]);
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+    std::uint32_t k = out.start[i];
+    candidates(std::size_t(i), [&](std::uint32_t j) { out.other[k++] = j; });
+    std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
+  }
+}
+
+}  // namespace
+
+void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out) {
+  build_rows(p.size(), out, [&](std::size_t i, auto&& emit) {
+    for_neighbour_cells(grid, bins, p.x[i], [&](std::uint32_t j) {
+      if (j <= i) return;
+      const double reach = p.R[i] + p.R[j] + skin;
+      if (norm2(p.x[i] - p.x[j]) < reach * reach) emit(j);
+    });
+  });
+}
+
+void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out) {
+  const std::size_t cells = static_cast<std::size_t>(grid.count());
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * grid.edge;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> hits;  // (cell, element), elements ascending
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    const Element& el = mesh.elements[e];
+    if (!mesh.groups[el.group].active) continue;
+    const double reach = el.radius + r_max + skin;
+    const Box b = element_bounds(el);
+    int lo[3], hi[3];
+    grid.coords(b.lo - Vec3{reach, reach, reach}, lo[0], lo[1], lo[2]);
+    grid.coords(b.hi + Vec3{reach, reach, reach}, hi[0], hi[1], hi[2]);
+    const double cell_reach = reach + half_diagonal;
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          const Vec3 centre = grid.domain.lo + grid.edge * Vec3{x + 0.5, y + 0.5, z + 0.5};
+          if (norm2(centre - closest_point(el, centre)) <= cell_reach * cell_reach)
+            hits.emplace_back(static_cast<std::uint32_t>(grid.index(x, y, z)), static_cast<std::uint32_t>(e));
+        }
+  }
+  out.start.assign(cells + 1, 0);
+  for (const auto& h : hits) ++out.start[h.first + 1];
+  for (std::size_t c = 0; c < cells; ++c) out.start[c + 1] += out.start[c];
+  out.items.resize(hits.size());
+  std::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1);
+  for (const auto& h : hits) out.items[fill[h.first]++] = h.second;
+}
+
+void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
+                     double skin, PairList& out) {
+  build_rows(p.size(), out, [&](std::size_t i, auto&& emit) {
+    const std::int64_t c = grid.index(p.x[i]);
+    for (std::uint32_t k = element_bins.start[c]; k < element_bins.start[c + 1]; ++k) {
+      const std::uint32_t e = element_bins.items[k];
+      const Element& el = mesh.elements[e];
+      const double reach = p.R[i] + el.radius + skin;
+      if (norm2(p.x[i] - closest_point(el, p.x[i])) < reach * reach) emit(e);
+    }
+  });
+}
+
+void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
+                   bool symmetric) {
+  const bool s = !fresh.u_s.empty() && !old.u_s.empty();
+  const bool r = !fresh.u_r.empty() && !old.u_r.empty();
+  const bool t = !fresh.u_t.empty() && !old.u_t.empty();
+  if (!s && !r && !t) return;
+  const std::size_t n = fresh.rows();
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+    const std::uint32_t oi = old_index[i];
+    if (oi == kNoIndex) continue;
+    for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
+      std::uint32_t row = oi, key = fresh.other[k];
+      if (symmetric) {
+        key = old_index[key];
+        if (key == kNoIndex) continue;
+        if (key < row) std::swap(key, row);
+      }
+      if (row >= old.rows()) continue;
+      const auto first = old.other.begin() + old.start[row], last = old.other.begin() + old.start[row + 1];
+      const auto it = std::lower_bound(first, last, key);
+      if (it == last || *it != key) continue;
+      const std::size_t ko = std::size_t(it - old.other.begin());
+      if (s) fresh.u_s[k] = old.u_s[ko];
+      if (r) fresh.u_r[k] = old.u_r[ko];
+      if (t) fresh.u_t[k] = old.u_t[ko];
+    }
+  }
+}
+
+}  // namespace tinydem

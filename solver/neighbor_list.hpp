@@ -1,0 +1,59 @@
+// Verlet lists with a skin (spec section 9), in compressed rows: the pairs of
+// particle i are [start[i], start[i+1]), partners ascending. Each pair carries
+// its spring history, so history lookups never search.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "mesh.hpp"
+#include "particles.hpp"
+
+namespace tinydem {
+
+constexpr std::uint32_t kNoIndex = 0xffffffffu;
+// Loops over fewer particles than this run on one thread: waking a team
+// costs more than it saves. Results do not depend on it.
+constexpr std::int64_t kParallelMin = 2048;
+
+struct PairList {
+  std::vector<std::uint32_t> start{0};  // size N + 1
+  std::vector<std::uint32_t> other;     // partner particle j > i, or mesh element index
+  std::vector<Vec3> u_s, u_r;           // sliding and rolling springs (empty when the effect is off)
+  std::vector<double> u_t;              // twisting spring (empty when off)
+
+  std::size_t size() const { return other.size(); }
+  std::size_t rows() const { return start.size() - 1; }
+  void size_history(unsigned effects);
+  void erase_history(std::size_t k) {
+    if (!u_s.empty()) u_s[k] = {};
+    if (!u_r.empty()) u_r[k] = {};
+    if (!u_t.empty()) u_t[k] = 0;
+  }
+};
+
+// Particles binned into the cells of a grid: cell c holds items [start[c], start[c+1]),
+// particle indices ascending.
+struct CellBins {
+  std::vector<std::uint32_t> start, items;
+  void build(const CellGrid& grid, const std::vector<Vec3>& x);
+};
+
+// The half list: j > i with |x_i - x_j| < R_i + R_j + skin.
+void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out);
+
+// Mesh elements registered in the cells they may touch: an element is listed
+// in every cell within reach (its radius + r_max + skin) of it.
+void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out);
+
+// Particle-element candidates: elements with dist(x_i, e) < R_i + R_e + skin.
+void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
+                     double skin, PairList& out);
+
+// Copies springs of pairs present in both lists. old_index maps a particle's
+// new index to its index in the old list (kNoIndex for a new particle);
+// symmetric: the old list stores (min, max) of particle indices.
+void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
+                   bool symmetric);
+
+}  // namespace tinydem

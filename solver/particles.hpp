@@ -1,0 +1,33 @@
+// Particle state, structure of arrays (spec section 1). Index order is the
+// solver's business (it sorts by cell); `id` is the stable identity.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "quat.hpp"
+#include "vec3.hpp"
+
+namespace tinydem {
+
+struct Particles {
+  std::vector<Vec3> x, v, w;   // position, velocity, angular velocity (world frame)
+  std::vector<Quat> q;         // orientation, body -> world
+  std::vector<double> R, inv_m, inv_I;
+  std::vector<std::uint32_t> id;
+  std::vector<Vec3> f, t;      // force and torque of the current step
+
+  std::size_t size() const { return x.size(); }
+
+  void push_back(const Vec3& x_, double R_, double density, const Vec3& v_, const Vec3& w_, const Quat& q_,
+                 std::uint32_t id_);
+  // Keeps particle order[k] as particle k (order may drop particles).
+  void permute(const std::vector<std::uint32_t>& order);
+
+  double mass(std::size_t i) const { return 1.0 / inv_m[i]; }
+  double inertia(std::size_t i) const { return 1.0 / inv_I[i]; }
+};
+
+// m = 4/3 pi rho R^3 and I = 2/5 m R^2.
+double sphere_mass(double density, double R);
+
+}  // namespace tinydem

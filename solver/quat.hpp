@@ -1,0 +1,47 @@
+// Unit quaternions q = [w, (x, y, z)] rotating body-frame vectors into the
+// world frame: x_world = q x_body q*  (spec section 1).
+#pragma once
+#include "vec3.hpp"
+
+namespace tinydem {
+
+struct Quat {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+
+// Hamilton product a b.
+constexpr Quat operator*(const Quat& a, const Quat& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+constexpr Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+constexpr double norm2(const Quat& q) { return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z; }
+
+inline Quat normalized(const Quat& q) {
+  const double s = 1.0 / std::sqrt(norm2(q));
+  return {q.w * s, q.x * s, q.y * s, q.z * s};
+}
+
+// D(theta) = [cos|theta|, sin|theta| theta/|theta|]: the rotation by 2|theta|
+// about theta (spec section 7); the identity for a zero vector.
+inline Quat half_angle_rotation(const Vec3& theta) {
+  const double a = norm(theta);
+  if (a == 0.0) return {};
+  const double s = std::sin(a) / a;
+  return {std::cos(a), s * theta.x, s * theta.y, s * theta.z};
+}
+
+// Rotation by |axis_angle| radians about axis_angle.
+inline Quat rotation(const Vec3& axis_angle) { return half_angle_rotation(0.5 * axis_angle); }
+
+// q v q*, without building the quaternion product twice.
+constexpr Vec3 rotate(const Quat& q, const Vec3& v) {
+  const Vec3 u{q.x, q.y, q.z};
+  const Vec3 t = 2.0 * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+
+}  // namespace tinydem

@@ -1,0 +1,209 @@
+// World construction, particles in and out, neighbour-list rebuilds.
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "effects.hpp"
+#include "timestep.hpp"
+
+namespace tinydem {
+
+World::World(const WorldConfig& config, Mesh mesh) : cfg_(config), mesh_(std::move(mesh)) {
+  cfg_.effects = canonical_effects(cfg_.effects);
+  if (mesh_.elements.empty()) cfg_.effects &= ~kMesh;  // a scene without meshes pays nothing for mesh code
+  if (cfg_.material.viscosity == 0) cfg_.effects &= ~kDrag;
+  if (mesh_.groups.empty() && !mesh_.elements.empty()) mesh_.groups.push_back({});
+  law_pp_ = make_contact_law(cfg_.material, cfg_.material);
+  law_pw_ = make_contact_law(cfg_.material, cfg_.wall);
+  drag_coeff_ = 9.0 * cfg_.material.viscosity / (2.0 * cfg_.material.density);
+}
+
+std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const Vec3& w, const Quat& q) {
+  p_.push_back(x, R, cfg_.material.density, v, w, q, next_id_);
+  escaped_.push_back(0);
+  need_rebuild_ = true;
+  return next_id_++;
+}
+
+bool World::is_free(const Vec3& x, double R) const {
+  const std::size_t binned = bins_.items.size();
+  auto overlaps = [&](std::size_t j) {
+    const double reach = R + p_.R[j];
+    return norm2(p_.x[j] - x) < reach * reach;
+  };
+  std::size_t first_unbinned = 0;
+  if (rebuilds_ > 0 && binned <= p_.size()) {
+    // Particles have moved at most max |x - x_built| since they were binned.
+    double moved2 = 0;
+    for (std::size_t j = 0; j < binned; ++j) moved2 = std::max(moved2, norm2(p_.x[j] - x_built_[j]));
+    const double reach = R + binned_r_max_ + std::sqrt(moved2);
+    int lo[3], hi[3];
+    grid_.coords(x - Vec3{reach, reach, reach}, lo[0], lo[1], lo[2]);
+    grid_.coords(x + Vec3{reach, reach, reach}, hi[0], hi[1], hi[2]);
+    for (int cz = lo[2]; cz <= hi[2]; ++cz)
+      for (int cy = lo[1]; cy <= hi[1]; ++cy)
+        for (int cx = lo[0]; cx <= hi[0]; ++cx) {
+          const std::int64_t c = grid_.index(cx, cy, cz);
+          for (std::uint32_t k = bins_.start[c]; k < bins_.start[c + 1]; ++k)
+            if (overlaps(bins_.items[k])) return false;
+        }
+    first_unbinned = binned;
+  }
+  for (std::size_t j = first_unbinned; j < p_.size(); ++j)
+    if (overlaps(j)) return false;
+  for (const Element& e : mesh_.elements) {
+    if (!mesh_.groups[e.group].active) continue;
+    const double reach = R + e.radius;
+    if (norm2(x - closest_point(e, x)) < reach * reach) return false;
+  }
+  return true;
+}
+
+void World::set_group_motion(int group, const Vec3& velocity, const Vec3& angular_velocity) {
+  MeshGroup& g = mesh_.groups.at(group);
+  g.velocity = velocity;
+  g.angular_velocity = angular_velocity;
+}
+
+void World::set_group_active(int group, bool active) {
+  mesh_.groups.at(group).active = active;
+  mesh_dirty_ = need_rebuild_ = true;
+}
+
+void World::move_mesh() {
+  const double dt = cfg_.dt;
+  bool moved = false;
+  for (MeshGroup& g : mesh_.groups) moved |= norm2(g.velocity) > 0 || norm2(g.angular_velocity) > 0;
+  if (!moved) return;
+  std::vector<Quat> turn(mesh_.groups.size());
+  std::vector<Vec3> old_centre(mesh_.groups.size());
+  for (std::size_t k = 0; k < mesh_.groups.size(); ++k) {
+    MeshGroup& g = mesh_.groups[k];
+    turn[k] = rotation(dt * g.angular_velocity);
+    old_centre[k] = g.centre;
+    g.centre += dt * g.velocity;
+  }
+  for (Element& e : mesh_.elements) {
+    const MeshGroup& g = mesh_.groups[e.group];
+    if (norm2(g.velocity) == 0 && norm2(g.angular_velocity) == 0) continue;
+    for (int k = 0; k < vertex_count(e.shape); ++k)
+      e.v[k] = g.centre + rotate(turn[e.group], e.v[k] - old_centre[e.group]);
+  }
+  // A rigid motion moves every point of a convex element no more than its
+  // farthest-moved vertex: checking vertices bounds the whole mesh.
+  if (mesh_built_.size() != mesh_.elements.size()) return;  // no mesh lists to keep valid
+  double moved2 = 0;
+  for (std::size_t e = 0; e < mesh_.elements.size(); ++e)
+    for (int k = 0; k < vertex_count(mesh_.elements[e].shape); ++k)
+      moved2 = std::max(moved2, norm2(mesh_.elements[e].v[k] - mesh_built_[e].v[k]));
+  if (std::sqrt(moved2) + moved_ > cfg_.skin) need_rebuild_ = true;
+  mesh_dirty_ = true;
+}
+
+void World::remove_escaped() {
+  std::vector<std::uint32_t> keep;
+  keep.reserve(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!escaped_[i]) {
+      keep.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    ++removed_;
+    if (!is_finite(p_.x[i]) || !is_finite(p_.v[i]) || !is_finite(p_.w[i])) ++removed_nonfinite_;
+  }
+  p_.permute(keep);
+  pending_order_ = std::move(keep);
+  rebuild(false);
+}
+
+void World::rebuild(bool sort) {
+  const std::size_t n = p_.size();
+  const std::size_t old_rows = pairs_.rows();
+  double r_min = cfg_.radius_min > 0 ? cfg_.radius_min : std::numeric_limits<double>::infinity();
+  double r_max = cfg_.radius_max;
+  for (double R : p_.R) {
+    r_min = std::min(r_min, R);
+    r_max = std::max(r_max, R);
+  }
+  if (!std::isfinite(r_min)) r_min = r_max;
+  if (cfg_.dt <= 0 && r_min > 0) cfg_.dt = reference_dt(r_min, cfg_.material);
+  if (cfg_.skin <= 0 && r_min > 0) cfg_.skin = 0.25 * r_min;
+
+  // old_index[i]: particle i's row in the old lists. pending_order_ holds the
+  // compaction made by remove_escaped (rows of the old lists, by new index).
+  std::vector<std::uint32_t> old_index(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t o = pending_order_.empty() ? std::uint32_t(i) : pending_order_[i];
+    old_index[i] = o < old_rows ? o : kNoIndex;
+  }
+  pending_order_.clear();
+  if (sort && n > 0) {
+    // Order by a grid of edge 2 r_max, which does not depend on the skin.
+    const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, std::max<std::int64_t>(1 << 16, 8 * n));
+    CellBins by_cell;
+    by_cell.build(sort_grid, p_.x);
+    p_.permute(by_cell.items);
+    std::vector<std::uint32_t> mapped(n);
+    for (std::size_t k = 0; k < n; ++k) mapped[k] = old_index[by_cell.items[k]];
+    old_index.swap(mapped);
+    last_sort_ = step_count_;
+  }
+
+  const double edge = 2 * r_max + cfg_.skin;
+  const CellGrid grid = CellGrid::make(cfg_.domain, edge, std::max<std::int64_t>(1 << 16, 16 * n));
+  const bool grid_changed = grid.edge != grid_.edge || grid.nx != grid_.nx || grid.ny != grid_.ny ||
+                            grid.nz != grid_.nz || r_max != binned_r_max_;
+  grid_ = grid;
+  binned_r_max_ = r_max;
+  bins_.build(grid_, p_.x);
+
+  PairList fresh;
+  build_pair_list(grid_, bins_, p_, cfg_.skin, fresh);
+  fresh.size_history(cfg_.effects);
+  carry_history(pairs_, fresh, old_index, true);
+  pairs_ = std::move(fresh);
+
+  if (cfg_.effects & kMesh) {
+    if (grid_changed || mesh_dirty_) bin_elements(grid_, mesh_, r_max, cfg_.skin, element_bins_);
+    PairList fresh_mesh;
+    build_mesh_list(grid_, element_bins_, p_, mesh_, cfg_.skin, fresh_mesh);
+    fresh_mesh.size_history(cfg_.effects);
+    carry_history(mesh_pairs_, fresh_mesh, old_index, false);
+    mesh_pairs_ = std::move(fresh_mesh);
+    mesh_built_ = mesh_.elements;
+  }
+  mesh_dirty_ = false;
+
+  x_built_ = p_.x;
+  escaped_.assign(n, 0);
+  build_blocks();
+  need_rebuild_ = false;
+  ++rebuilds_;
+}
+
+void World::build_blocks() {
+  const std::size_t n = p_.size();
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t blocks = (n + B - 1) / B;
+  cross_start_.assign(blocks + 1, 0);
+  std::vector<std::uint32_t> target;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t hi = std::min(n, (b + 1) * B);
+    for (std::size_t i = b * B; i < hi; ++i)
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
+        if (pairs_.other[k] >= hi) target.push_back(pairs_.other[k]);
+    cross_start_[b + 1] = static_cast<std::uint32_t>(target.size());
+  }
+  gather_start_.assign(n + 1, 0);
+  for (std::uint32_t j : target) ++gather_start_[j + 1];
+  for (std::size_t j = 0; j < n; ++j) gather_start_[j + 1] += gather_start_[j];
+  gather_slot_.resize(target.size());
+  std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
+  for (std::size_t s = 0; s < target.size(); ++s) gather_slot_[fill[target[s]]++] = static_cast<std::uint32_t>(s);
+  cross_F_.assign(target.size(), Vec3{});
+  cross_T_.assign((cfg_.effects & kRotation) ? target.size() : 0, Vec3{});
+}
+
+}  // namespace tinydem

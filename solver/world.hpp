@@ -1,0 +1,127 @@
+// The simulated world: particles, mesh, materials, the effect set, and the
+// step. The solver never knows where its input came from or where its
+// frames go; events edit it between steps through the small API below.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "effects.hpp"
+#include "material.hpp"
+#include "mesh.hpp"
+#include "neighbor_list.hpp"
+#include "particles.hpp"
+
+namespace tinydem {
+
+struct WorldConfig {
+  Material material;            // the particles
+  Material wall;                // the mesh; young = infinity for a rigid wall
+  Vec3 gravity{0, 0, -9.81};
+  double dt = 0;                // s; 0 = reference_dt of the smallest radius
+  unsigned effects = 0;         // Effect bits
+  Box domain;                   // particles that leave it are removed
+  double skin = 0;              // m; 0 = 0.25 of the smallest radius
+  double radius_min = 0, radius_max = 0;  // radii to expect (spawns); 0 = from the particles
+  int block_size = 512;         // particles per force block; fixed, so results do not depend on threads
+  int sort_interval = 1000;     // steps between reorderings by cell
+};
+
+struct Energies {
+  double kinetic = 0;     // translational, sum 1/2 m v^2
+  double rotational = 0;  // sum 1/2 I w^2
+  double potential = 0;   // sum -m g . x
+  double elastic = 0;     // stored in contacts
+  std::size_t particles = 0, contacts = 0;
+  double max_overlap_ratio = 0;  // largest delta / R of the smaller body
+  double total() const { return kinetic + rotational + potential + elastic; }
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config, Mesh mesh = {});
+
+  // Adds a particle of the scene material; returns its id.
+  std::uint32_t add_particle(const Vec3& x, double R, const Vec3& v = {}, const Vec3& w = {}, const Quat& q = {});
+  // True when a sphere at x of radius R overlaps no particle and no active mesh element.
+  bool is_free(const Vec3& x, double R) const;
+
+  void step();
+  void steps(std::int64_t n) {
+    for (std::int64_t k = 0; k < n; ++k) step();
+  }
+
+  // Events: between steps only.
+  void set_group_motion(int group, const Vec3& velocity, const Vec3& angular_velocity);
+  void set_group_active(int group, bool active);
+
+  const Particles& particles() const { return p_; }
+  const Mesh& mesh() const { return mesh_; }
+  const WorldConfig& config() const { return cfg_; }
+  const ContactLaw& particle_law() const { return law_pp_; }
+  const ContactLaw& wall_law() const { return law_pw_; }
+  double dt() const { return cfg_.dt; }
+  double skin() const { return cfg_.skin; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_count_; }
+  std::size_t removed() const { return removed_; }        // particles that left the domain
+  std::size_t removed_nonfinite() const { return removed_nonfinite_; }  // of those, with NaN or infinite state
+  std::int64_t rebuilds() const { return rebuilds_; }
+  double max_speed() const { return max_speed_; }       // largest |v| after the last step
+  std::size_t pair_count() const { return pairs_.size(); }
+
+  Energies energies() const;
+  Vec3 momentum() const;
+  Vec3 angular_momentum() const;  // about the origin, spin included
+
+ private:
+  template <unsigned E>
+  void step_impl();
+  template <std::size_t... E>
+  static constexpr std::array<void (World::*)(), sizeof...(E)> make_step_table(std::index_sequence<E...>) {
+    return {&World::step_impl<canonical_effects(E)>...};
+  }
+  template <class Fx>
+  void compute_forces();
+  template <class Fx>
+  void integrate();
+  void move_mesh();
+  void rebuild(bool sort);
+  void remove_escaped();
+  void build_blocks();
+
+  WorldConfig cfg_;
+  Mesh mesh_;
+  Particles p_;
+  ContactLaw law_pp_, law_pw_;
+  double drag_coeff_ = 0;   // 9 eta / (2 rho): gamma_v = drag_coeff_ / R^2
+
+  // Neighbour lists and what they were built from.
+  CellGrid grid_;
+  CellBins bins_, element_bins_;
+  PairList pairs_, mesh_pairs_;
+  std::vector<Vec3> x_built_;        // positions at the last build
+  std::vector<Element> mesh_built_;  // mesh at the last build
+  bool need_rebuild_ = true, mesh_dirty_ = true;
+  double binned_r_max_ = 0;
+
+  // Fixed force blocks: pairs whose j lies past i's block leave their
+  // reaction in a slot, gathered per particle in slot order after the loop.
+  std::vector<std::uint32_t> cross_start_;    // per block, first slot
+  std::vector<std::uint32_t> gather_start_;   // per particle, its slots [gather_start_[j], gather_start_[j+1])
+  std::vector<std::uint32_t> gather_slot_;
+  std::vector<Vec3> cross_F_, cross_T_;
+
+  std::vector<std::uint8_t> escaped_;
+  std::vector<std::uint32_t> pending_order_;  // compaction by remove_escaped: old row of each particle
+  double time_ = 0;
+  std::int64_t step_count_ = 0, rebuilds_ = 0, last_sort_ = 0;
+  std::size_t removed_ = 0, removed_nonfinite_ = 0;
+  double max_speed_ = 0;
+  double moved_ = 0;  // largest particle displacement since the last build
+  std::uint32_t next_id_ = 0;
+};
+
+}  // namespace tinydem

@@ -1,0 +1,146 @@
+// One time step, specialised at compile time on the effect set: forces over
+// fixed blocks of particles, a fixed-order gather, then semi-implicit Euler.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "contact.hpp"
+#include "effects.hpp"
+#include "integrator.hpp"
+#include "world.hpp"
+
+namespace tinydem {
+
+template <class Fx>
+void World::compute_forces() {
+  const std::size_t n = p_.size();
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
+  const double dt = cfg_.dt;
+  const Vec3 fallback_n{0, 0, 1};
+  Vec3* const f = p_.f.data();
+  Vec3* const t = p_.t.data();
+
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    for (std::size_t i = lo; i < hi; ++i) {
+      f[i] = {};
+      if constexpr (Fx::rotation) t[i] = {};
+    }
+    std::uint32_t slot = cross_start_[b];
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 x_i = p_.x[i];
+      const double R_i = p_.R[i];
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+        const std::uint32_t j = pairs_.other[k];
+        ContactGeometry g;
+        ContactResult res;
+        if (contact_geometry(x_i, R_i, p_.x[j], p_.R[j], fallback_n, g)) {
+          const double R_j = p_.R[j];
+          g.R_eff = R_i * R_j / (R_i + R_j);
+          const double dist = g.r_i + g.r_j;
+          g.R_roll = dist > 0 ? std::max(0.0, g.r_i * g.r_j / dist) : 0.0;
+          g.m_eff = 1.0 / (p_.inv_m[i] + p_.inv_m[j]);
+          ContactSprings springs;
+          if constexpr (Fx::sliding) springs.u_s = &pairs_.u_s[k];
+          if constexpr (Fx::rolling) springs.u_r = &pairs_.u_r[k];
+          if constexpr (Fx::twisting) springs.u_t = &pairs_.u_t[k];
+          res = contact_force<Fx>(g, law_pp_, p_.v[i] - p_.v[j], p_.w[i], p_.w[j], dt, springs);
+        } else {
+          pairs_.erase_history(k);
+        }
+        f[i] += res.F;
+        if constexpr (Fx::rotation) t[i] += res.T_i;
+        if (j < hi) {
+          f[j] -= res.F;
+          if constexpr (Fx::rotation) t[j] += res.T_j;
+        } else {
+          cross_F_[slot] = res.F;
+          if constexpr (Fx::rotation) cross_T_[slot] = res.T_j;
+          ++slot;
+        }
+      }
+      if constexpr (Fx::mesh) {
+        for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
+          const Element& e = mesh_.elements[mesh_pairs_.other[k]];
+          const Vec3 c = closest_point(e, x_i);
+          ContactGeometry g;
+          if (!contact_geometry(x_i, R_i, c, e.radius, face_normal(e), g)) {
+            mesh_pairs_.erase_history(k);
+            continue;
+          }
+          // A wall counts as flat, rigid and of infinite mass.
+          g.R_eff = R_i;
+          g.R_roll = std::max(0.0, g.r_i);
+          g.m_eff = 1.0 / p_.inv_m[i];
+          const MeshGroup& group = mesh_.groups[e.group];
+          const Vec3 v_wall = group.velocity + cross(group.angular_velocity, c - group.centre);
+          ContactSprings springs;
+          if constexpr (Fx::sliding) springs.u_s = &mesh_pairs_.u_s[k];
+          if constexpr (Fx::rolling) springs.u_r = &mesh_pairs_.u_r[k];
+          if constexpr (Fx::twisting) springs.u_t = &mesh_pairs_.u_t[k];
+          const ContactResult res =
+              contact_force<Fx>(g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, dt, springs);
+          f[i] += res.F;
+          if constexpr (Fx::rotation) t[i] += res.T_i;
+        }
+      }
+    }
+  }
+}
+
+template <class Fx>
+void World::integrate() {
+  const std::int64_t n = std::int64_t(p_.size());
+  const double dt = cfg_.dt;
+  const Vec3 gravity = cfg_.gravity;
+  const Box domain = cfg_.domain;
+  double moved2 = 0, speed2 = 0;
+  int escaped = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < n; ++i) {
+    Vec3 F = p_.f[i];
+    [[maybe_unused]] Vec3 T;
+    if constexpr (Fx::rotation) T = p_.t[i];
+    for (std::uint32_t s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
+      const std::uint32_t slot = gather_slot_[s];
+      F -= cross_F_[slot];
+      if constexpr (Fx::rotation) T += cross_T_[slot];
+    }
+    double gamma_v = 0;
+    if constexpr (Fx::drag) gamma_v = drag_coeff_ / (p_.R[i] * p_.R[i]);
+    advance_translation<Fx>(p_.x[i], p_.v[i], F * p_.inv_m[i] + gravity, gamma_v, dt);
+    if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], T * p_.inv_I[i], gamma_v, dt);
+    moved2 = std::max(moved2, norm2(p_.x[i] - x_built_[i]));
+    speed2 = std::max(speed2, norm2(p_.v[i]));
+    if (!domain.contains(p_.x[i])) {  // NaN fails this too
+      escaped_[i] = 1;
+      ++escaped;
+    }
+  }
+  moved_ = std::sqrt(moved2);
+  max_speed_ = std::sqrt(speed2);
+  if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
+  if (escaped) remove_escaped();
+}
+
+template <unsigned E>
+void World::step_impl() {
+  using Fx = Effects<E>;
+  compute_forces<Fx>();
+  integrate<Fx>();
+  if constexpr (Fx::mesh) move_mesh();
+  time_ += cfg_.dt;
+  ++step_count_;
+}
+
+void World::step() {
+  static constexpr auto table = make_step_table(std::make_index_sequence<kAllEffects + 1>{});
+  const bool sort = rebuilds_ == 0 || step_count_ - last_sort_ >= cfg_.sort_interval;
+  if (need_rebuild_ || sort) rebuild(sort);
+  (this->*table[cfg_.effects])();
+}
+
+}  // namespace tinydem

@@ -1,0 +1,67 @@
+// Bitwise reproducibility: 1 and 2 threads, run to run, and a neighbour list
+// with a skin against one rebuilt every step.
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <cstring>
+
+#include "world_fixtures.hpp"
+
+using namespace tinydem;
+using namespace tinydem::test;
+
+namespace {
+
+// A few hundred polydisperse particles falling into a box of mesh walls.
+World box_fill(double skin) {
+  WorldConfig c = test_config(test_material(0.5, 0.4), 5e-6, kAllEffects);
+  c.material.viscosity = 1e-3;
+  c.gravity = {0, 0, -9.81};
+  c.block_size = 32;  // many blocks, many pairs across blocks
+  c.sort_interval = 300;
+  c.skin = skin;
+  c.domain = {{-0.1, -0.1, -0.01}, {0.1, 0.1, 0.3}};
+  World w(c, open_box({-0.04, -0.04, 0}, {0.04, 0.04, 0.2}));
+  add_random_particles(w, 600, {{-0.04, -0.04, 0.0}, {0.04, 0.04, 0.08}}, 0.002, 0.005, 2.0);
+  return w;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+bool same_state(const World& a, const World& b) {
+  const Particles &p = a.particles(), &q = b.particles();
+  return same_bits(p.x, q.x) && same_bits(p.v, q.v) && same_bits(p.w, q.w) && same_bits(p.q, q.q) &&
+         same_bits(p.id, q.id);
+}
+
+World run(int threads, double skin, int steps) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  World w = box_fill(skin);
+  w.steps(steps);
+  omp_set_num_threads(before);
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("1 and 2 threads give bitwise identical states", "[determinism]") {
+  const World one = run(1, 0, 1500);
+  const World two = run(2, 0, 1500);
+  REQUIRE(one.energies().contacts > 15);
+  REQUIRE(one.particles().size() == 600);
+  CHECK(same_state(one, two));
+  const World again = run(2, 0, 1500);
+  CHECK(same_state(two, again));
+}
+
+TEST_CASE("a neighbour list with a skin matches one rebuilt every step, bit for bit", "[determinism]") {
+  const World skinned = run(2, 0.001, 1500);
+  const World every_step = run(2, 1e-300, 1500);
+  CHECK(every_step.rebuilds() >= 1500);
+  CHECK(skinned.rebuilds() < 300);
+  CHECK(same_state(skinned, every_step));
+}
