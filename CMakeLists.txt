@@ -58,3 +58,11 @@ if(TINYDEM_TESTS)
   add_dependencies(tinydem_tests tinydem)
   catch_discover_tests(tinydem_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+# bench/: one executable per bench_*.cpp
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/bench_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tinydem_solver)
+endforeach()

@@ -118,12 +118,25 @@ int cli_run(const Args& args) {
 
   FrameWriter writer(out, a.vtk);
   Progress progress(sim.total_steps());
+  // Travel per step against the smallest radius: a particle that moves more
+  // than a fair fraction of it per step can tunnel through a thin wall.
+  const double travel_limit = 0.2 * sim.estimates().r_min;
+  bool warned_travel = false;
   writer.write(0, sim);
   for (int frame = 1; frame <= scene.frames; ++frame) {
     const std::int64_t target = sim.frame_step(frame);
     while (sim.world().step_count() < target) {
       sim.advance_to(std::min(target, sim.world().step_count() + 200));
       progress.show(sim.world().step_count(), sim.world().time(), sim.world().particles().size());
+      const double travel = sim.world().max_speed() * sim.world().dt();
+      if (!warned_travel && travel > travel_limit) {
+        warned_travel = true;
+        progress.finish();
+        std::fprintf(stderr,
+                     "tinydem: warning: at t = %g s a particle moves %.3g m per step, more than 0.2 of the "
+                     "smallest radius: it may tunnel; use a smaller run.dt\n",
+                     sim.world().time(), travel);
+      }
       if (g_interrupted) {
         progress.finish();
         std::fprintf(stderr, "tinydem: interrupted at t = %g s; frames 0..%d in %s are complete\n",

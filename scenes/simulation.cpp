@@ -43,9 +43,10 @@ StepEstimates estimate_steps(const Scene& s) {
     v_max = std::max(v_max, norm(sp.velocity));
   }
   if (!std::isfinite(e.r_min)) e.r_min = e.r_max = 0;
-  // Falling across the domain is the fastest a particle gets from gravity.
-  const double height = norm(s.domain.hi - s.domain.lo);
-  e.impact_speed = std::max(v_max, std::sqrt(2 * norm(s.gravity) * height));
+  // Falling the height of the domain is the fastest a particle gets from gravity.
+  const double g = norm(s.gravity);
+  const double height = g > 0 ? std::abs(dot(s.domain.hi - s.domain.lo, (1.0 / g) * s.gravity)) : 0.0;
+  e.impact_speed = std::sqrt(v_max * v_max + 2 * g * height);
   e.dt = s.dt > 0 ? s.dt : (e.r_min > 0 ? reference_dt(e.r_min, s.material) : 0);
   if (e.r_min <= 0) return e;
 
@@ -64,9 +65,9 @@ StepEstimates estimate_steps(const Scene& s) {
     say(os.str());
     os.str("");
   }
-  if (e.contact_time > 0 && e.dt > e.contact_time / 20) {
+  if (e.contact_time > 0 && e.dt > e.contact_time / 10) {
     os << "dt = " << e.dt << " s resolves the shortest contact (" << e.contact_time << " s at "
-       << e.impact_speed << " m/s) with fewer than 20 steps";
+       << e.impact_speed << " m/s) with fewer than 10 steps";
     say(os.str());
     os.str("");
   }

@@ -1,6 +1,7 @@
 // Closest points on the mesh primitives (spec section 3).
 #include <algorithm>
 #include <initializer_list>
+#include <limits>
 
 #include "mesh.hpp"
 
@@ -16,53 +17,63 @@ Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 namespace {
 
-// The nearest to p of the candidates (the first of equally near ones).
-Vec3 nearest(const Vec3& p, std::initializer_list<Vec3> candidates) {
-  const Vec3* best = candidates.begin();
-  for (const Vec3& q : candidates)
-    if (norm2(p - q) < norm2(p - *best)) best = &q;
-  return *best;
-}
-
 // A face whose edges make an angle with sin^2 below this is thin: the in-plane
 // coordinates of a projection onto it carry relative errors of about
-// DBL_EPSILON / sin, so there the projection is kept only if it beats the edges.
+// DBL_EPSILON / sin, so there they only propose a point that must beat the edges.
 constexpr double kThinFace = 1e-6;
 
-// The point of the face a + s e1 + t e2 closest to p: the projection of p when
-// it falls inside (s, t >= 0, and s + t <= 1 for a triangle or s, t <= 1 for a
-// parallelogram), else nearest_edge_point(), which also answers for a
-// degenerate face (collinear or coincident vertices).
-template <class NearestEdgePoint>
-Vec3 closest_point_on_face(const Vec3& p, const Vec3& a, const Vec3& e1, const Vec3& e2, bool triangle,
-                           const NearestEdgePoint& nearest_edge_point) {
+// The coordinates (s, t) of p's projection onto the plane a + s e1 + t e2, by
+// Cramer's rule on p - a = s e1 + t e2 + r n. For a degenerate face (collinear
+// or coincident vertices) they are NaN or infinite, and thin is true.
+struct FaceCoordinates {
+  double s, t;
+  bool thin;
+};
+
+FaceCoordinates face_coordinates(const Vec3& p, const Vec3& a, const Vec3& e1, const Vec3& e2) {
   const Vec3 n = cross(e1, e2), d = p - a;
   const double n2 = norm2(n);
-  // p - a = s e1 + t e2 + r n by Cramer's rule; s, t are NaN or infinite for a
-  // degenerate face, which then counts as outside.
-  const double s = dot(cross(d, e2), n) / n2, t = dot(cross(e1, d), n) / n2;
-  const bool inside = s >= 0 && t >= 0 && (triangle ? s + t <= 1 : s <= 1 && t <= 1);
-  if (!inside) return nearest_edge_point();
-  const Vec3 q = a + s * e1 + t * e2;
-  if (n2 >= kThinFace * norm2(e1) * norm2(e2)) return q;
-  return nearest(p, {nearest_edge_point(), q});
+  return {dot(cross(d, e2), n) / n2, dot(cross(e1, d), n) / n2, !(n2 > kThinFace * norm2(e1) * norm2(e2))};
+}
+
+// An edge of a face, and whether p's projection lies beyond its line.
+struct Edge {
+  const Vec3 &from, &to;
+  bool beyond;
+};
+
+// The face point q if it is inside and the face is not thin. Otherwise the
+// nearest point of the edges that p lies beyond (where the nearest point of a
+// convex face is when p projects outside it), or of all edges on a thin face,
+// where q, if inside, still wins when it is nearer.
+Vec3 face_or_edge_point(const Vec3& p, const Vec3& q, bool inside, bool thin, std::initializer_list<Edge> edges) {
+  if (inside && !thin) return q;
+  Vec3 best = q;
+  double best2 = inside ? norm2(p - q) : std::numeric_limits<double>::infinity();
+  for (const Edge& e : edges) {
+    if (!thin && !e.beyond) continue;
+    const Vec3 c = closest_point_on_segment(p, e.from, e.to);
+    if (norm2(p - c) < best2) best = c, best2 = norm2(p - c);
+  }
+  return best;
 }
 
 }  // namespace
 
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  return closest_point_on_face(p, a, b - a, c - a, true, [&] {
-    return nearest(p, {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c),
-                       closest_point_on_segment(p, c, a)});
-  });
+  const FaceCoordinates f = face_coordinates(p, a, b - a, c - a);
+  const double u = 1 - f.s - f.t;  // the weight of a
+  const bool inside = f.s >= 0 && f.t >= 0 && u >= 0;
+  return face_or_edge_point(p, a + f.s * (b - a) + f.t * (c - a), inside, f.thin,
+                            {{a, b, f.t < 0}, {b, c, u < 0}, {c, a, f.s < 0}});
 }
 
 Vec3 closest_point_on_rectangle(const Vec3& p, const Vec3& v0, const Vec3& v1, const Vec3& v3) {
-  const Vec3 v2 = v1 + (v3 - v0);
-  return closest_point_on_face(p, v0, v1 - v0, v3 - v0, false, [&] {
-    return nearest(p, {closest_point_on_segment(p, v0, v1), closest_point_on_segment(p, v1, v2),
-                       closest_point_on_segment(p, v2, v3), closest_point_on_segment(p, v3, v0)});
-  });
+  const Vec3 e1 = v1 - v0, e2 = v3 - v0, v2 = v1 + e2;
+  const FaceCoordinates f = face_coordinates(p, v0, e1, e2);
+  const bool inside = f.s >= 0 && f.s <= 1 && f.t >= 0 && f.t <= 1;
+  return face_or_edge_point(p, v0 + f.s * e1 + f.t * e2, inside, f.thin,
+                            {{v0, v1, f.t < 0}, {v1, v2, f.s > 1}, {v2, v3, f.t > 1}, {v3, v0, f.s < 0}});
 }
 
 Vec3 closest_point(const Element& e, const Vec3& p) {

@@ -185,100 +185,99 @@ Vec3 perpendicular(Random& r, const Vec3& d) {
   return (1 / norm(c)) * c;
 }
 
-using Generator = std::function<Element(Random&)>;
+Vec3 point_in(Random& r, const Frame& f) { return f.origin + r.in_cube(f.size); }
+
+// A triangle whose third vertex is off the line of the first two by
+// 10^[lo, hi] times their distance.
+Element thin_triangle(Random& r, const Frame& f, double lo, double hi) {
+  const Vec3 a = point_in(r, f), b = point_in(r, f);
+  const Vec3 off = std::pow(10.0, r.uniform(lo, hi)) * norm(b - a) * perpendicular(r, b - a);
+  return make(Shape::Triangle, {a, b, a + r.uniform(-0.5, 1.5) * (b - a) + off});
+}
+
+// A parallelogram whose second edge is off the line of the first by 10^[lo, hi] times its length.
+Element thin_parallelogram(Random& r, const Frame& f, double lo, double hi) {
+  const Vec3 e1 = r.in_cube(f.size);
+  const Vec3 off = std::pow(10.0, r.uniform(lo, hi)) * norm(e1) * perpendicular(r, e1);
+  return parallelogram(point_in(r, f), e1, r.uniform(-2, 2) * e1 + off);
+}
+
+// Exactly collinear vertices, in a dyadic frame: a, a + d and a + t d in random order.
+Element collinear_triangle(Random& r, const Frame& f) {
+  const Vec3 a = f.origin + f.size * r.integers(8), d = f.size * r.integers(8);
+  const double t[] = {-1, 0.25, 0.5, 0.75, 2};
+  Vec3 v[3] = {a, a + d, a + t[r.integer(0, 4)] * d};
+  std::shuffle(v, v + 3, r.rng);
+  return make(Shape::Triangle, {v[0], v[1], v[2]});
+}
+
+// A triangle with vertex k in {0, 1, 2} equal to the next one.
+Element triangle_with_equal_vertices(Random& r, const Frame& f) {
+  const Vec3 a = point_in(r, f), b = point_in(r, f);
+  const int k = r.integer(0, 2);
+  return make(Shape::Triangle, {k == 2 ? b : a, k == 0 ? a : b, k == 1 ? b : a});
+}
 
 struct Family {
   const char* name;
-  Generator make;
+  std::function<Element(Random&, const Frame&)> make;
+  bool dyadic = false;  // in a frame where integer combinations of the vertices are exact
 };
 
 std::vector<Family> families() {
-  const auto point = [](Random& r, const Frame& f) { return f.origin + r.in_cube(f.size); };
+  using R = Random&;
+  using F = const Frame&;
   return {
-      {"point",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         return make(Shape::Point, {point(r, f)});
-       }},
+      {"point", [](R r, F f) { return make(Shape::Point, {point_in(r, f)}); }},
       {"segment",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         return make(Shape::Segment, {point(r, f), point(r, f)});
+       [](R r, F f) {
+         return make(Shape::Segment, {point_in(r, f), point_in(r, f)});
        }},
       {"very short segment",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 a = point(r, f);
+       [](R r, F f) {
+         const Vec3 a = point_in(r, f);
          return make(Shape::Segment, {a, a + 1e-9 * f.size * r.unit()});
        }},
       {"segment of length zero",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 a = point(r, f);
+       [](R r, F f) {
+         const Vec3 a = point_in(r, f);
          return make(Shape::Segment, {a, a});
        }},
       {"triangle",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         return make(Shape::Triangle, {point(r, f), point(r, f), point(r, f)});
+       [](R r, F f) {
+         return make(Shape::Triangle, {point_in(r, f), point_in(r, f), point_in(r, f)});
        }},
-      {"triangle with two equal vertices",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 a = point(r, f), b = point(r, f);
-         const int k = r.integer(0, 2);
-         return make(Shape::Triangle, {k == 0 ? b : a, a, k == 2 ? a : b});
-       }},
+      {"triangle with two equal vertices", triangle_with_equal_vertices},
       {"triangle with three equal vertices",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 a = point(r, f);
+       [](R r, F f) {
+         const Vec3 a = point_in(r, f);
          return make(Shape::Triangle, {a, a, a});
        }},
-      {"collinear triangle",
-       [=](Random& r) {
-         const Frame f = dyadic_frame(r);
-         const Vec3 a = f.origin + f.size * r.integers(8), d = f.size * r.integers(8);
-         const double t[] = {-1, 0.25, 0.5, 0.75, 2};
-         Vec3 v[3] = {a, a + d, a + t[r.integer(0, 4)] * d};
-         std::shuffle(v, v + 3, r.rng);
-         return make(Shape::Triangle, {v[0], v[1], v[2]});
-       }},
-      {"sliver triangle",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 a = point(r, f), b = point(r, f);
-         const Vec3 c = a + r.uniform(-0.5, 1.5) * (b - a) +
-                        std::pow(10.0, r.uniform(-12, -6)) * norm(b - a) * perpendicular(r, b - a);
-         return make(Shape::Triangle, {a, b, c});
-       }},
+      {"collinear triangle", collinear_triangle, true},
+      {"sliver triangle", [](R r, F f) { return thin_triangle(r, f, -12, -6); }},
+      {"narrow triangle",
+       [](R r, F f) { return thin_triangle(r, f, -5, -1); }},  // about the solver's threshold
       {"axis-aligned rectangle",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         return parallelogram(point(r, f), Vec3{r.uniform(0.1, 2) * f.size, 0, 0},
-                              Vec3{0, r.uniform(0.1, 2) * f.size, 0});
+       [](R r, F f) {
+         const Vec3 e1{r.uniform(0.1, 2) * f.size, 0, 0}, e2{0, r.uniform(0.1, 2) * f.size, 0};
+         return parallelogram(point_in(r, f), e1, e2);
        }},
       {"parallelogram",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         return parallelogram(point(r, f), r.in_cube(f.size), r.in_cube(f.size));
-       }},
-      {"thin parallelogram",
-       [=](Random& r) {
-         const Frame f = random_frame(r);
-         const Vec3 e1 = r.in_cube(f.size);
-         const Vec3 e2 =
-             r.uniform(-2, 2) * e1 + std::pow(10.0, r.uniform(-12, -6)) * norm(e1) * perpendicular(r, e1);
-         return parallelogram(point(r, f), e1, e2);
-       }},
+       [](R r, F f) { return parallelogram(point_in(r, f), r.in_cube(f.size), r.in_cube(f.size)); }},
+      {"thin parallelogram", [](R r, F f) { return thin_parallelogram(r, f, -12, -6); }},
+      {"narrow parallelogram", [](R r, F f) { return thin_parallelogram(r, f, -5, -1); }},
       {"flat parallelogram",
-       [=](Random& r) {
-         const Frame f = dyadic_frame(r);
+       [](R r, F f) {
          const Vec3 e1 = f.size * r.integers(8);
          const double t[] = {-1, 0, 0.5, 2};
          return parallelogram(f.origin, e1, t[r.integer(0, 3)] * e1);
-       }},
+       },
+       true},
   };
+}
+
+Element random_element(Random& r, const Family& family) {
+  return family.make(r, family.dyadic ? dyadic_frame(r) : random_frame(r));
 }
 
 // Query points near e: in a box around it, in its plane, or on a vertex.
@@ -323,7 +322,7 @@ TEST_CASE("closest_point agrees with brute force on random elements", "[closest]
       const Family& family = all[f];
       Random r(0x7c105e57 + f);
       for (int n = 0; n < 30; ++n) {
-        const Element e = family.make(r);
+        const Element e = random_element(r, family);
         const Sampling s = sample(e);
         const double tol = 1e-12 * scale_of(e);
         for (int k = 0; k < 40; ++k) {
@@ -423,7 +422,7 @@ TEST_CASE("element_bounds is the box of the vertices and holds the closest point
     INFO("family: " << family.name);
     Random r(0xb0c5);
     for (int n = 0; n < 50; ++n) {
-      const Element e = family.make(r);
+      const Element e = random_element(r, family);
       const Box b = element_bounds(e);
       for (int c = 0; c < 3; ++c) {
         double lo = e.v[0][c], hi = e.v[0][c];
