@@ -27,6 +27,7 @@ if(TINYDEM_SANITIZE)
 endif()
 
 find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 # solver/: physics only.
@@ -35,11 +36,20 @@ add_library(tinydem_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(tinydem_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)
 
+# render/: offscreen frames with OSMesa (never libGL), GLM, stb. Reads solver state only.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
+add_library(tinydem_render STATIC ${RENDER_SOURCES})
+target_include_directories(tinydem_render PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${STB_INCLUDE_DIR})
+target_compile_definitions(tinydem_render PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(tinydem_render PUBLIC tinydem_solver ${OSMESA_LIBRARY} Threads::Threads)
+
 # scenes/: scene files, readers and writers, the command line (cli_*.cpp and main.cpp).
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
 list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/main\\.cpp$")
 add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
-target_link_libraries(tinydem_scenes PUBLIC tinydem_solver tomlplusplus::tomlplusplus)
+target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tomlplusplus::tomlplusplus)
 target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/main.cpp)

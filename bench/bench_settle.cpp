@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   c.wall.young = std::numeric_limits<double>::infinity();
   c.dt = 1.5e-4;
   c.effects = kRotation | kSliding | kRolling | kMesh;
+  if (const char* skin = std::getenv("SKIN")) c.skin = std::atof(skin);
   const Vec3 hi{nx * spacing, ny * spacing, nz * spacing * 1.05};
   c.domain = {{-0.01, -0.01, -0.01}, hi + Vec3{0.01, 0.01, 0.01}};
   Mesh mesh;

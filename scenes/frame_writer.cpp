@@ -1,11 +1,21 @@
 #include "frame_writer.hpp"
 
 #include <cstdio>
+#include <filesystem>
+#include <regex>
 
 #include "atomic_file.hpp"
 #include "vtk_writer.hpp"
 
 namespace tinydem {
+
+FrameWriter::FrameWriter(std::string dir, bool vtk) : dir_(std::move(dir)), vtk_(vtk) {
+  static const std::regex ours(R"((particles\d{6}\.(csv|vtp)|frame\d{6}\.png|particles\.pvd|energy\.csv))");
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec))
+    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), ours))
+      std::filesystem::remove(entry.path(), ec);
+}
 
 std::string FrameWriter::frame_name(const char* stem, int frame, const char* ext) {
   char name[64];

@@ -12,7 +12,9 @@ namespace tinydem {
 
 class FrameWriter {
  public:
-  FrameWriter(std::string dir, bool vtk) : dir_(std::move(dir)), vtk_(vtk) {}
+  // Removes the frames an earlier run left in dir (only files of the names
+  // this writer and the renderer produce), so that two runs never mix.
+  FrameWriter(std::string dir, bool vtk);
   void write(int frame, const Simulation& sim);
   static std::string frame_name(const char* stem, int frame, const char* ext);
 

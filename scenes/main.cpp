@@ -19,8 +19,8 @@ const char* const kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fputs(kUsage, stderr);
+  if (argc < 2) {  // bad input too: one line, like every other error
+    std::fputs("tinydem: expected a command: run, scenes or help (try: tinydem help)\n", stderr);
     return 2;
   }
   const std::string command = argv[1];

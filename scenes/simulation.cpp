@@ -96,7 +96,11 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   world_ = std::make_unique<World>(c, scene_.mesh);
   for (const ParticleRow& p : scene_.particles) world_->add_particle(p.x, p.R, p.v, p.w, p.q);
   for (const SpawnSpec& sp : scene_.spawns) spawners_.emplace_back(sp);
+  world_->prepare();
   total_steps_ = estimates_.dt > 0 ? std::max<std::int64_t>(1, std::llround(scene_.duration / estimates_.dt)) : 0;
+  if (total_steps_ > 0 && total_steps_ < scene_.frames)
+    estimates_.warnings.push_back("run.frames = " + std::to_string(scene_.frames) + " is more than the " +
+                                  std::to_string(total_steps_) + " steps of the run: frames will repeat");
 }
 
 std::int64_t Simulation::frame_step(int k) const {

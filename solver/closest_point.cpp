@@ -42,10 +42,11 @@ struct Edge {
   bool beyond;
 };
 
-// The face point q if it is inside and the face is not thin. Otherwise the
-// nearest point of the edges that p lies beyond (where the nearest point of a
-// convex face is when p projects outside it), or of all edges on a thin face,
-// where q, if inside, still wins when it is nearer.
+// The point of a convex face closest to p, given q, the projection of p onto
+// its plane: q when it is inside, else the nearest point of the edges that p
+// lies beyond (the answer is on one of them). On a thin face q and the flags
+// are unreliable: all edges are tried there, and q, if inside, only wins when
+// it is nearer.
 Vec3 face_or_edge_point(const Vec3& p, const Vec3& q, bool inside, bool thin, std::initializer_list<Edge> edges) {
   if (inside && !thin) return q;
   Vec3 best = q;

@@ -49,6 +49,11 @@ class World {
   bool is_free(const Vec3& x, double R) const;
 
   void step();
+  // Builds the neighbour lists now if they are stale (otherwise the next step
+  // does): energies() of a fresh world then sees its initial contacts.
+  void prepare() {
+    if (need_rebuild_) rebuild(rebuilds_ == 0);
+  }
   void steps(std::int64_t n) {
     for (std::int64_t k = 0; k < n; ++k) step();
   }

@@ -253,10 +253,10 @@ const std::string kFloor =
     "shape = \"rectangle\"\n"
     "points = [[-0.05, -0.05, 0], [0.05, -0.05, 0], [0.05, 0.05, 0], [-0.05, 0.05, 0]]\n";
 
-// Five beads, two of them touching the floor, one pair overlapping slightly.
+// Five beads: two resting on the floor, one resting on one of those, two in flight.
 std::string small_scene(int frames) {
-  return run_section(frames) + kMaterial + kFloor + particle("[0, 0, 0.002]", 0.002, "[0, 0, -0.5]") +
-         particle("[0.01, 0, 0.0019]", 0.002) + particle("[0.01, 0, 0.0057]", 0.002) +
+  return run_section(frames) + kMaterial + kFloor + particle("[0, 0, 0.002]", 0.002) +
+         particle("[0.01, 0, 0.002]", 0.002) + particle("[0.01, 0, 0.006]", 0.002) +
          particle("[-0.02, 0.01, 0.03]", 0.0025, "[0.1, 0, 0]") + particle("[0.02, -0.02, 0.05]", 0.0015);
 }
 
@@ -299,9 +299,9 @@ TEST_CASE("cli: a run writes frames 0..frames and energy.csv", "[cli]") {
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Contains("scene scene"));
   check_run_output(out, 4, 5, 0.002, 1e-5);
-  // The beads on the floor are in contact. (Not checked at frame 0: the
-  // solver builds its contact lists on the first step, so frame 0 reports none.)
-  CHECK(column(read_csv(out / "energy.csv"), 4, "contacts") > 0);
+  // The resting beads touch the floor and each other. (Not checked at frame 0:
+  // the solver builds its contact lists on the first step, so frame 0 reports none.)
+  CHECK(column(read_csv(out / "energy.csv"), 4, "contacts") == 3);
   // Only frames and energy.csv: no temporary files are left behind.
   std::vector<std::string> expected{"energy.csv"};
   for (int k = 0; k <= 4; ++k) expected.push_back(fs::path(frame_file(out, k)).filename().string());
@@ -402,7 +402,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
       "rate = 100\n"
       "seed = 7\n";
   const std::string scene = tmp.write(
-      "box.toml", with(run_section(3), "duration = 0.002", "duration = 0.003") + kMaterial + kFloor + wall_x_lo +
+      "box.toml", run_section(3) + kMaterial + kFloor + wall_x_lo +
                       wall_x_hi + wall_y_lo + wall_y_hi + spawn);
 
   const fs::path one = tmp.dir / "one", two = tmp.dir / "two";
@@ -556,6 +556,9 @@ TEST_CASE("cli: bad command lines exit 2 with one line naming the problem", "[cl
       {"--set without a key", good, {"run", "{scene}", "--set", "nokey"}, {"{scene}", "--set nokey", "section.key=value"}},
   };
   for (const BadCase& c : cases) check_bad_case(c);
+
+  TempDir tmp;
+  check_one_line_error(run_tinydem({}, tmp.dir), 2, {"expected a command"});
 }
 
 TEST_CASE("cli: bad scene files exit 2 with one line naming the file and the key or line", "[cli]") {
@@ -565,7 +568,7 @@ TEST_CASE("cli: bad scene files exit 2 with one line naming the file and the key
   const std::string negative = with(good, "radius = 0.0015", "radius = -0.0015");
   const std::string bouncy = with(good, "restitution = 0.5", "restitution = 1.5");
   const std::string poisson = with(good, "poisson = 0.3", "poisson = 0.5");
-  const std::string nan = with(good, "position = [0.01, 0, 0.0057]", "position = [nan, 0, 0]");
+  const std::string nan = with(good, "position = [0.01, 0, 0.006]", "position = [nan, 0, 0]");
   const std::string no_duration = with(good, "duration = 0.002\n", "");
 
   // A particles_file whose third line has 3 columns instead of 14.

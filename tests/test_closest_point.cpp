@@ -211,11 +211,12 @@ Element collinear_triangle(Random& r, const Frame& f) {
   return make(Shape::Triangle, {v[0], v[1], v[2]});
 }
 
-// A triangle with vertex k in {0, 1, 2} equal to the next one.
+// A triangle with two equal vertices: v0 = v1, v1 = v2 or v2 = v0.
 Element triangle_with_equal_vertices(Random& r, const Frame& f) {
   const Vec3 a = point_in(r, f), b = point_in(r, f);
-  const int k = r.integer(0, 2);
-  return make(Shape::Triangle, {k == 2 ? b : a, k == 0 ? a : b, k == 1 ? b : a});
+  const Vec3 v[3][3] = {{a, a, b}, {a, b, b}, {a, b, a}};
+  const Vec3* w = v[r.integer(0, 2)];
+  return make(Shape::Triangle, {w[0], w[1], w[2]});
 }
 
 struct Family {
@@ -314,30 +315,38 @@ double scale_of(const Element& e) {
   return std::max({norm(b.lo), norm(b.hi), norm(b.hi - b.lo)});
 }
 
+// closest_point on 30 random elements of the family, 40 queries each: the
+// point is on the element, no sample of the element is nearer, and its
+// distance is the sampled one to within the sampling resolution and the
+// exact (wide precision) one to round-off, or what a thin face allows.
+void check_against_brute_force(const Family& family, std::uint64_t seed) {
+  Random r(seed);
+  for (int n = 0; n < 30; ++n) {
+    const Element e = random_element(r, family);
+    const Sampling s = sample(e);
+    const double tol = 1e-12 * scale_of(e);
+    for (int k = 0; k < 40; ++k) {
+      const Vec3 p = query_near(r, e);
+      const Vec3 q = closest_point(e, p);
+      const double d = norm(p - q), sampled = min_distance(s, p);
+      INFO("element " << n << ", query " << k);
+      REQUIRE(is_finite(q));
+      CHECK(reference_distance(e, q) <= tol);
+      CHECK(d <= sampled + tol);
+      CHECK(d >= sampled - s.resolution - tol);
+      CHECK(std::abs(d - reference_distance(e, p)) <= tol + thin_face_slack(e));
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("closest_point agrees with brute force on random elements", "[closest]") {
-  const std::vector<Family> all = families();
-  for (std::size_t f = 0; f < all.size(); ++f) DYNAMIC_SECTION(all[f].name) {
-      const Family& family = all[f];
-      Random r(0x7c105e57 + f);
-      for (int n = 0; n < 30; ++n) {
-        const Element e = random_element(r, family);
-        const Sampling s = sample(e);
-        const double tol = 1e-12 * scale_of(e);
-        for (int k = 0; k < 40; ++k) {
-          const Vec3 p = query_near(r, e);
-          const Vec3 q = closest_point(e, p);
-          const double d = norm(p - q), sampled = min_distance(s, p);
-          INFO("element " << n << ", query " << k);
-          REQUIRE(is_finite(q));
-          CHECK(reference_distance(e, q) <= tol);    // on the element
-          CHECK(d <= sampled + tol);                 // no sample is closer
-          CHECK(d >= sampled - s.resolution - tol);  // as close as the sampling resolves
-          CHECK(std::abs(d - reference_distance(e, p)) <= tol + thin_face_slack(e));  // the exact distance
-        }
-      }
-    }
+  std::uint64_t seed = 0x7c105e57;
+  for (const Family& family : families()) {
+    ++seed;
+    DYNAMIC_SECTION(family.name) { check_against_brute_force(family, seed); }
+  }
 }
 
 TEST_CASE("closest_point on simple elements", "[closest]") {
@@ -357,7 +366,7 @@ TEST_CASE("closest_point on simple elements", "[closest]") {
   CHECK(closest_point(triangle, {0.25, 0.25, -3}) == Vec3{0.25, 0.25, 0});
   CHECK(closest_point(triangle, {1, 1, 0}) == Vec3{0.5, 0.5, 0});
   CHECK(closest_point(triangle, {-1, -1, 1}) == o);
-  // Degenerate triangles have the nearest point of their edges (these gave NaN, and a wrong point).
+  // Degenerate faces answer with the nearest point of their edges (the first gave NaN).
   CHECK(closest_point(make(Shape::Triangle, {o, o, x}), {0.5, 1, 0}) == Vec3{0.5, 0, 0});
   CHECK(closest_point(make(Shape::Triangle, {x, o, 0.5 * x}), {-1, 1, 0}) == o);
   CHECK(closest_point(make(Shape::Triangle, {x, x, x}), {0, 1, 0}) == x);

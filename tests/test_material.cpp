@@ -55,3 +55,19 @@ TEST_CASE("springs: zero and normal-parallel springs rotate without 0/0", "[mate
   CHECK(u.x == Approx(5));
   CHECK(u.z == 0);
 }
+
+TEST_CASE("a fresh world reports its initial contacts and their elastic energy", "[material]") {
+  const Material m = test_material();
+  World w(test_config(m, 1e-6));
+  const double R = 0.005, delta = 1e-4;
+  w.add_particle({0, 0, 0}, R);
+  w.add_particle({0, 0, 2 * R - delta}, R);
+  w.prepare();
+  const Energies e = w.energies();
+  REQUIRE(e.contacts == 1);
+  // 2/5 k_n delta^2 with k_n = 4/3 E* sqrt(R* delta): the Hertz potential.
+  const double E_eff = m.young / (2 * (1 - m.poisson * m.poisson));
+  const double expected = 0.4 * (4.0 / 3.0) * E_eff * std::sqrt(R / 2 * delta) * delta * delta;
+  CHECK(e.elastic == Approx(expected).epsilon(1e-12));
+  CHECK(e.max_overlap_ratio == Approx(delta / R).epsilon(1e-9));
+}
