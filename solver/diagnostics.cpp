@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "contact.hpp"
+#include "mesh_contact.hpp"
 #include "world.hpp"
 
 namespace tinydem {
@@ -30,15 +31,23 @@ Energies World::energies() const {
     }
   }
   if (cfg_.effects & kMesh) {
+    // The same touches the force loop keeps: ghosts dropped.
+    std::vector<MeshTouch> touch;
     for (std::size_t i = 0; i < mesh_pairs_.rows() && i < n; ++i) {
+      touch.clear();
       for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
-        const Element& el = mesh_.elements[mesh_pairs_.other[k]];
-        ContactGeometry g;
-        if (!contact_geometry(p_.x[i], p_.R[i], closest_point(el, p_.x[i]), el.radius, face_normal(el), g)) continue;
-        g.R_eff = p_.R[i];
-        e.elastic += contact_elastic_energy(g, law_pw_, spring(mesh_pairs_.u_s, k), spring(mesh_pairs_.u_r, k),
-                                            spring(mesh_pairs_.u_t, k));
-        e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / p_.R[i]);
+        MeshTouch t;
+        t.k = k;
+        t.e = mesh_pairs_.other[k];
+        if (mesh_touch(p_.x[i], p_.R[i], mesh_.elements[t.e], t)) touch.push_back(t);
+      }
+      resolve_ghost_touches(touch.data(), int(touch.size()), mesh_, 1e-9 * p_.R[i]);
+      for (MeshTouch& t : touch) {
+        if (t.covered_by >= 0) continue;
+        t.g.R_eff = p_.R[i];
+        e.elastic += contact_elastic_energy(t.g, law_pw_, spring(mesh_pairs_.u_s, t.k), spring(mesh_pairs_.u_r, t.k),
+                                            spring(mesh_pairs_.u_t, t.k));
+        e.max_overlap_ratio = std::max(e.max_overlap_ratio, t.g.delta / p_.R[i]);
         ++e.contacts;
       }
     }

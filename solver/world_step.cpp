@@ -8,6 +8,7 @@
 #include "contact.hpp"
 #include "effects.hpp"
 #include "integrator.hpp"
+#include "mesh_contact.hpp"
 #include "world.hpp"
 
 namespace tinydem {
@@ -62,32 +63,62 @@ void World::compute_forces() {
           ++slot;
         }
       }
-      if constexpr (Fx::mesh) {
-        for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
-          const Element& e = mesh_.elements[mesh_pairs_.other[k]];
-          const Vec3 c = closest_point(e, x_i);
-          ContactGeometry g;
-          if (!contact_geometry(x_i, R_i, c, e.radius, face_normal(e), g)) {
-            mesh_pairs_.erase_history(k);
-            continue;
-          }
-          // A wall counts as flat, rigid and of infinite mass.
-          g.R_eff = R_i;
-          g.R_roll = std::max(0.0, g.r_i);
-          g.m_eff = 1.0 / p_.inv_m[i];
-          const MeshGroup& group = mesh_.groups[e.group];
-          const Vec3 v_wall = group.velocity + cross(group.angular_velocity, c - group.centre);
-          ContactSprings springs;
-          if constexpr (Fx::sliding) springs.u_s = &mesh_pairs_.u_s[k];
-          if constexpr (Fx::rolling) springs.u_r = &mesh_pairs_.u_r[k];
-          if constexpr (Fx::twisting) springs.u_t = &mesh_pairs_.u_t[k];
-          const ContactResult res =
-              contact_force<Fx>(g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, dt, springs);
-          f[i] += res.F;
-          if constexpr (Fx::rotation) t[i] += res.T_i;
-        }
-      }
+      if constexpr (Fx::mesh) mesh_forces<Fx>(i, f[i], t[i]);
     }
+  }
+}
+
+// Particle i against the mesh: every candidate's geometry first, ghost
+// touches dropped (their springs passed on to the touch that covers them when
+// that one is new), then the contact law on the rest.
+template <class Fx>
+void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
+  constexpr int kMaxTouches = 32;
+  MeshTouch touch[kMaxTouches];
+  int n = 0;
+  const Vec3 x_i = p_.x[i];
+  const double R_i = p_.R[i];
+  for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
+    const std::uint32_t e = mesh_pairs_.other[k];
+    MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
+    if (n == kMaxTouches || !mesh_touch(x_i, R_i, mesh_.elements[e], t)) {
+      mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
+      continue;
+    }
+    t.k = k;
+    t.e = e;
+    ++n;
+  }
+  if (n > 1) resolve_ghost_touches(touch, n, mesh_, 1e-9 * R_i);
+  for (int a = 0; a < n; ++a) {
+    const MeshTouch& t = touch[a];
+    if (t.covered_by < 0) continue;
+    const std::uint32_t keep = touch[covering_touch(touch, a)].k;
+    if constexpr (Fx::sliding)
+      if (norm2(mesh_pairs_.u_s[keep]) == 0) mesh_pairs_.u_s[keep] = mesh_pairs_.u_s[t.k];
+    if constexpr (Fx::rolling)
+      if (norm2(mesh_pairs_.u_r[keep]) == 0) mesh_pairs_.u_r[keep] = mesh_pairs_.u_r[t.k];
+    if constexpr (Fx::twisting)
+      if (mesh_pairs_.u_t[keep] == 0) mesh_pairs_.u_t[keep] = mesh_pairs_.u_t[t.k];
+    mesh_pairs_.erase_history(t.k);
+  }
+  for (int a = 0; a < n; ++a) {
+    MeshTouch& t = touch[a];
+    if (t.covered_by >= 0) continue;
+    // A wall counts as flat, rigid and of infinite mass.
+    t.g.R_eff = R_i;
+    t.g.R_roll = std::max(0.0, t.g.r_i);
+    t.g.m_eff = 1.0 / p_.inv_m[i];
+    const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
+    const Vec3 v_wall = group.velocity + cross(group.angular_velocity, t.c - group.centre);
+    ContactSprings springs;
+    if constexpr (Fx::sliding) springs.u_s = &mesh_pairs_.u_s[t.k];
+    if constexpr (Fx::rolling) springs.u_r = &mesh_pairs_.u_r[t.k];
+    if constexpr (Fx::twisting) springs.u_t = &mesh_pairs_.u_t[t.k];
+    const ContactResult res =
+        contact_force<Fx>(t.g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, cfg_.dt, springs);
+    f_i += res.F;
+    if constexpr (Fx::rotation) t_i += res.T_i;
   }
 }
 

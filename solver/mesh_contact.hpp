@@ -1,0 +1,66 @@
+// One particle's contacts with the mesh, resolved before any force: a sphere
+// on a triangulated floor touches the face under it and, at the same time,
+// the borders of the faces around it (their closest points lie on edges and
+// vertices). Counting those too is the "ghost collision" of small DEM codes:
+// a kick at every seam.
+//
+// The rule: a touch is real only where its point is a local minimum of the
+// distance to the whole surface. The point c of element A is not, when
+// another element B of the surface contains c but has a closer point of its
+// own (B is convex: from c there is a way down inside B). Touches that share
+// one point (a vertex seen from each face around it) are kept once. Edge and
+// vertex contacts on a ridge, in a corner or on a rail stay: there every
+// element through the point has that point as its own closest.
+#pragma once
+#include <cstdint>
+
+#include "contact.hpp"
+#include "mesh.hpp"
+
+namespace tinydem {
+
+struct MeshTouch {
+  std::uint32_t k = 0;  // entry in the particle's mesh pair list
+  std::uint32_t e = 0;  // element
+  Vec3 c;               // closest point on the element's core
+  ContactGeometry g;
+  int covered_by = -1;  // a ghost: the touch that stands for it
+};
+
+// Geometry of particle (x, R) against element e; false when they do not touch.
+inline bool mesh_touch(const Vec3& x, double R, const Element& e, MeshTouch& t) {
+  t.c = closest_point(e, x);
+  return contact_geometry(x, R, t.c, e.radius, face_normal(e), t.g);
+}
+
+// Sets covered_by on the ghosts among t[0..n) and returns how many touches
+// are kept. Elements form one surface when they share a group and a radius;
+// tol is the distance under which two points are one.
+inline int resolve_ghost_touches(MeshTouch* t, int n, const Mesh& mesh, double tol) {
+  int kept = n;
+  const double tol2 = tol * tol;
+  for (int a = 0; a < n; ++a) {
+    const Element& ea = mesh.elements[t[a].e];
+    for (int b = 0; b < n && t[a].covered_by < 0; ++b) {
+      if (b == a) continue;
+      const Element& eb = mesh.elements[t[b].e];
+      if (eb.group != ea.group || eb.radius != ea.radius) continue;
+      const bool same_point = norm2(t[a].c - t[b].c) <= tol2;
+      const bool ghost = same_point ? (b < a && t[b].covered_by < 0)  // keep the first of equal touches
+                                    : norm2(t[a].c - closest_point(eb, t[a].c)) <= tol2;  // B holds c, B is closer
+      if (ghost) {
+        t[a].covered_by = b;
+        --kept;
+      }
+    }
+  }
+  return kept;
+}
+
+// The kept touch that a ghost's springs pass to.
+inline int covering_touch(const MeshTouch* t, int a) {
+  for (int guard = 0; t[a].covered_by >= 0 && guard < 64; ++guard) a = t[a].covered_by;
+  return a;
+}
+
+}  // namespace tinydem
