@@ -9,6 +9,21 @@
 
 namespace tinydem {
 
+std::string Spawner::state() const {
+  std::ostringstream os;
+  os << rng_;
+  return os.str();
+}
+
+bool Spawner::restore(int placed, const std::string& state) {
+  std::istringstream is(state);
+  std::mt19937_64 rng;
+  if (!(is >> rng) || placed < 0 || placed > spec_.count) return false;
+  rng_ = rng;
+  placed_ = placed;
+  return true;
+}
+
 double Spawner::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
 
 void Spawner::attempt(World& world) {

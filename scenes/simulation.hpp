@@ -22,6 +22,10 @@ class Spawner {
   bool done() const { return placed_ >= spec_.count; }
   int placed() const { return placed_; }
 
+  // For restart files: the generator's state as text, and back.
+  std::string state() const;
+  bool restore(int placed, const std::string& state);
+
  private:
   double uniform();  // in [0, 1), the same on every platform
   SpawnSpec spec_;
@@ -52,6 +56,9 @@ class Simulation {
 
   // The particles in id order, for writers.
   ParticleTable table() const;
+
+  std::vector<Spawner>& spawners() { return spawners_; }
+  const std::vector<Spawner>& spawners() const { return spawners_; }
 
  private:
   Scene scene_;

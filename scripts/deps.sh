@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages tinydem needs, if any is missing.
 # Sourced by demo.sh and test.sh; safe to run again.
 set -euo pipefail
-packages=(g++ cmake make libomp-dev catch2 libtomlplusplus-dev libcgal-dev libosmesa6-dev libglm-dev libstb-dev
+packages=(g++ cmake make catch2 libtomlplusplus-dev libcgal-dev libosmesa6-dev libglm-dev libstb-dev
           gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do

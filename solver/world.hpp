@@ -13,6 +13,7 @@
 #include "mesh.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
+#include "world_state.hpp"
 
 namespace tinydem {
 
@@ -76,6 +77,11 @@ class World {
   std::int64_t rebuilds() const { return rebuilds_; }
   double max_speed() const { return max_speed_; }       // largest |v| after the last step
   std::size_t pair_count() const { return pairs_.size(); }
+
+  // Exact save and restore: a World restored from state() continues bit for
+  // bit as the original would have (same build, same config).
+  WorldState state() const;
+  void restore(const WorldState& s);
 
   Energies energies() const;
   Vec3 momentum() const;

@@ -1,0 +1,71 @@
+#include <algorithm>
+
+#include "world.hpp"
+
+namespace tinydem {
+
+WorldState World::state() const {
+  WorldState s;
+  s.particles = p_;
+  s.particles.f.clear();
+  s.particles.t.clear();
+  s.pairs = pairs_;
+  s.mesh_pairs = mesh_pairs_;
+  s.x_built = x_built_;
+  s.mesh = mesh_;
+  s.mesh_built = mesh_built_;
+  s.time = time_;
+  s.dt = cfg_.dt;
+  s.skin = cfg_.skin;
+  s.binned_r_max = binned_r_max_;
+  s.max_speed = max_speed_;
+  s.moved = moved_;
+  s.step_count = step_count_;
+  s.rebuilds = rebuilds_;
+  s.last_sort = last_sort_;
+  s.removed = removed_;
+  s.removed_nonfinite = removed_nonfinite_;
+  s.next_id = next_id_;
+  s.need_rebuild = need_rebuild_;
+  s.mesh_dirty = mesh_dirty_;
+  return s;
+}
+
+void World::restore(const WorldState& s) {
+  p_ = s.particles;
+  p_.f.assign(p_.size(), Vec3{});
+  p_.t.assign(p_.size(), Vec3{});
+  pairs_ = s.pairs;
+  mesh_pairs_ = s.mesh_pairs;
+  x_built_ = s.x_built;
+  mesh_ = s.mesh;
+  mesh_built_ = s.mesh_built;
+  time_ = s.time;
+  cfg_.dt = s.dt;
+  cfg_.skin = s.skin;
+  binned_r_max_ = s.binned_r_max;
+  max_speed_ = s.max_speed;
+  moved_ = s.moved;
+  step_count_ = s.step_count;
+  rebuilds_ = s.rebuilds;
+  last_sort_ = s.last_sort;
+  removed_ = s.removed;
+  removed_nonfinite_ = s.removed_nonfinite;
+  next_id_ = s.next_id;
+  need_rebuild_ = s.need_rebuild;
+  mesh_dirty_ = s.mesh_dirty;
+  escaped_.assign(p_.size(), 0);
+
+  // What the last rebuild derived from x_built and mesh_built.
+  const std::size_t n_built = x_built_.size();
+  grid_ = CellGrid::make(cfg_.domain, 2 * binned_r_max_ + cfg_.skin, std::max<std::int64_t>(1 << 16, 16 * n_built));
+  bins_.build(grid_, x_built_);
+  if (!mesh_built_.empty()) {
+    Mesh built = mesh_;
+    built.elements = mesh_built_;
+    bin_elements(grid_, built, binned_r_max_, cfg_.skin, element_bins_);
+  }
+  if (pairs_.rows() == p_.size()) build_blocks();
+}
+
+}  // namespace tinydem
