@@ -20,7 +20,7 @@ template <class Fx>
 inline void advance_rotation(Quat& q, Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {
   Vec3 alpha = alpha_ext;
   if constexpr (Fx::drag) alpha -= (10.0 / 3.0 * gamma_v) * w;
-  q = normalized(half_angle_rotation((0.25 * dt * dt) * alpha) * (half_angle_rotation(0.5 * dt * w) * q));
+  q = renormalized(half_angle_rotation((0.25 * dt * dt) * alpha) * (half_angle_rotation(0.5 * dt * w) * q));
   w += dt * alpha;
 }
 

@@ -43,25 +43,31 @@ void for_neighbour_cells(const CellGrid& grid, const CellBins& bins, const Vec3&
       }
 }
 
-// Two passes over rows (count, then fill) keep rows independent, so the list
-// is the same whatever the thread count; each row is then sorted.
+// Rows are built in fixed chunks, each into its own buffer, then joined in
+// chunk order: the list is the same whatever the thread count, and every
+// candidate is tested once. Each row is then sorted.
 template <class ForEachCandidate>
 void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
+  constexpr std::size_t kChunk = 1024;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<std::uint32_t>> found(chunks);
   out.start.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    std::uint32_t count = 0;
-    candidates(std::size_t(i), [&](std::uint32_t) { ++count; });
-    out.start[i + 1] = count;
+#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
+  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+    std::vector<std::uint32_t>& buffer = found[c];
+    const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t first = buffer.size();
+      candidates(i, [&](std::uint32_t j) { buffer.push_back(j); });
+      std::sort(buffer.begin() + first, buffer.end());
+      out.start[i + 1] = static_cast<std::uint32_t>(buffer.size() - first);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.other.resize(out.start[n]);
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    std::uint32_t k = out.start[i];
-    candidates(std::size_t(i), [&](std::uint32_t j) { out.other[k++] = j; });
-    std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
-  }
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c)
+    std::copy(found[c].begin(), found[c].end(), out.other.begin() + out.start[std::size_t(c) * kChunk]);
 }
 
 }  // namespace

@@ -25,11 +25,27 @@ inline Quat normalized(const Quat& q) {
   return {q.w * s, q.x * s, q.y * s, q.z * s};
 }
 
+// For a q within round-off of unit length: one Newton step of 1/sqrt,
+// (3 - |q|^2)/2, brings |q| back to 1 to round-off without sqrt or division.
+inline Quat renormalized(const Quat& q) {
+  const double s = 0.5 * (3 - norm2(q));
+  return {q.w * s, q.x * s, q.y * s, q.z * s};
+}
+
 // D(theta) = [cos|theta|, sin|theta| theta/|theta|]: the rotation by 2|theta|
-// about theta (spec section 7); the identity for a zero vector.
+// about theta (spec section 7); the identity for a zero vector. Per-step
+// angles are small: below 0.01 rad the Taylor series of cos a and sin(a)/a in
+// a^2, cut after the a^8 terms, are exact to round-off (the next terms are
+// below 1e-27) and need neither sqrt nor sincos.
 inline Quat half_angle_rotation(const Vec3& theta) {
-  const double a = norm(theta);
-  if (a == 0.0) return {};
+  const double a2 = norm2(theta);
+  if (a2 < 1e-4) {
+    const double c =
+        1 - a2 * 0.5 * (1 - a2 * (1.0 / 12) * (1 - a2 * (1.0 / 30) * (1 - a2 * (1.0 / 56) * (1 - a2 * (1.0 / 90)))));
+    const double s = 1 - a2 * (1.0 / 6) * (1 - a2 * (1.0 / 20) * (1 - a2 * (1.0 / 42) * (1 - a2 * (1.0 / 72))));
+    return {c, s * theta.x, s * theta.y, s * theta.z};
+  }
+  const double a = std::sqrt(a2);
   const double s = std::sin(a) / a;
   return {std::cos(a), s * theta.x, s * theta.y, s * theta.z};
 }

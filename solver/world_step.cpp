@@ -74,7 +74,12 @@ void World::compute_forces() {
 template <class Fx>
 void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   constexpr int kMaxTouches = 32;
-  MeshTouch touch[kMaxTouches];
+  union Slot {  // storage left uninitialised: the touches are filled as found
+    MeshTouch t;
+    Slot() {}
+  } slots[kMaxTouches];
+  MeshTouch* const touch = &slots[0].t;
+  static_assert(sizeof(Slot) == sizeof(MeshTouch));
   int n = 0;
   const Vec3 x_i = p_.x[i];
   const double R_i = p_.R[i];
@@ -87,6 +92,7 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
     }
     t.k = k;
     t.e = e;
+    t.covered_by = -1;
     ++n;
   }
   if (n > 1) resolve_ghost_touches(touch, n, mesh_, 1e-9 * R_i);
