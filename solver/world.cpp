@@ -17,11 +17,12 @@ World::World(const WorldConfig& config, Mesh mesh) : cfg_(config), mesh_(std::mo
   if (mesh_.groups.empty() && !mesh_.elements.empty()) mesh_.groups.push_back({});
   law_pp_ = make_contact_law(cfg_.material, cfg_.material);
   law_pw_ = make_contact_law(cfg_.material, cfg_.wall);
-  drag_coeff_ = 9.0 * cfg_.material.viscosity / (2.0 * cfg_.material.density);
+  drag_coeff_ = 6.0 * M_PI * cfg_.material.viscosity;
 }
 
-std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const Vec3& w, const Quat& q) {
-  p_.push_back(x, R, cfg_.material.density, v, w, q, next_id_);
+std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const Vec3& w, const Quat& q,
+                                  double density) {
+  p_.push_back(x, R, density > 0 ? density : cfg_.material.density, v, w, q, next_id_);
   escaped_.push_back(0);
   need_rebuild_ = true;
   return next_id_++;

@@ -44,8 +44,10 @@ class World {
  public:
   explicit World(const WorldConfig& config, Mesh mesh = {});
 
-  // Adds a particle of the scene material; returns its id.
-  std::uint32_t add_particle(const Vec3& x, double R, const Vec3& v = {}, const Vec3& w = {}, const Quat& q = {});
+  // Adds a particle of the scene material (of its own density when density
+  // > 0: stiffness and friction stay the material's); returns its id.
+  std::uint32_t add_particle(const Vec3& x, double R, const Vec3& v = {}, const Vec3& w = {}, const Quat& q = {},
+                             double density = 0);
   // True when a sphere at x of radius R overlaps no particle and no active mesh element.
   bool is_free(const Vec3& x, double R) const;
 
@@ -109,7 +111,7 @@ class World {
   Mesh mesh_;
   Particles p_;
   ContactLaw law_pp_, law_pw_;
-  double drag_coeff_ = 0;   // 9 eta / (2 rho): gamma_v = drag_coeff_ / R^2
+  double drag_coeff_ = 0;   // 6 pi eta: gamma_v = 6 pi eta R / m (Stokes, any density)
 
   // Neighbour lists and what they were built from.
   CellGrid grid_;

@@ -147,7 +147,7 @@ void World::integrate() {
       if constexpr (Fx::rotation) T += cross_T_[slot];
     }
     double gamma_v = 0;
-    if constexpr (Fx::drag) gamma_v = drag_coeff_ / (p_.R[i] * p_.R[i]);
+    if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];  // = 9 eta / (2 rho R^2)
     advance_translation<Fx>(p_.x[i], p_.v[i], F * p_.inv_m[i] + gravity, gamma_v, dt);
     if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], T * p_.inv_I[i], gamma_v, dt);
     moved2 = std::max(moved2, norm2(p_.x[i] - x_built_[i]));
