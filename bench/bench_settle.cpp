@@ -62,7 +62,12 @@ int main(int argc, char** argv) {
   };
   const double t_settle = time(steps);
   const std::int64_t rebuilds_settle = w.rebuilds();
+  const Energies settled = w.energies();
   const double t_bed = time(steps);
+  const Energies rested = w.energies();
+  std::printf("kinetic energy after settling %.4g J, after the bed phase %.4g J; %zu particles left, %zu removed\n",
+              settled.kinetic + settled.rotational, rested.kinetic + rested.rotational, w.particles().size(),
+              w.removed());
   std::printf("particles %.0f threads %d  settling %.2f Mps/s  bed %.2f Mps/s  rebuilds %lld + %lld  pairs %zu\n", n,
               omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
               (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count());
