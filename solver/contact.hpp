@@ -86,8 +86,8 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
     const Vec3 v_s = v - v_n * n;
     Vec3& u_s = *springs.u_s;
     u_s = rotate_into_tangent_plane(u_s, n);
-    Vec3 F_s = -k_s * u_s - c_s * v_s;
     u_s += dt * v_s;
+    Vec3 F_s = -k_s * u_s - c_s * v_s;
     coulomb_limit(F_s, u_s, law.mu_s * F_n_abs, k_s, c_s, v_s);
     out.F += F_s;
     if constexpr (Fx::rotation) {
@@ -103,8 +103,8 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
       const Vec3 v_r = g.R_roll * cross(w_rel, n);
       Vec3& u_r = *springs.u_r;
       u_r = rotate_into_tangent_plane(u_r, n);
-      Vec3 F_r = -k_n * u_r - c_n * v_r;  // k_r = k_n, c_r = c_n
       u_r += dt * v_r;
+      Vec3 F_r = -k_n * u_r - c_n * v_r;  // k_r = k_n, c_r = c_n
       coulomb_limit(F_r, u_r, law.mu_r * F_n_abs, k_n, c_n, v_r);
       const Vec3 T_r = g.R_eff * cross(n, F_r);
       out.T_i += T_r;
@@ -113,8 +113,8 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
     if constexpr (Fx::twisting) {
       const double v_t = g.R_eff * dot(w_rel, n);
       double& u_t = *springs.u_t;
-      double F_t = -k_s * u_t - c_s * v_t;  // k_t = k_s, c_t = c_s
       u_t += dt * v_t;
+      double F_t = -k_s * u_t - c_s * v_t;  // k_t = k_s, c_t = c_s
       const double limit = law.mu_t * F_n_abs;
       if (std::fabs(F_t) > limit) {
         F_t = std::copysign(limit, F_t);
