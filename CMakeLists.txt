@@ -76,3 +76,41 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE tinydem_solver)
 endforeach()
+if(TARGET bench_render)
+  target_link_libraries(bench_render PRIVATE tinydem_render)
+endif()
+
+# --- fuzz targets (begin) ---
+# libFuzzer targets for the readers (tests/fuzz/fuzz_*.cpp), Clang only:
+#   CXX=clang++ cmake -S . -B build-fuzz -DTINYDEM_FUZZ=ON -DTINYDEM_TESTS=OFF
+# (scripts/fuzz.sh does this and runs them). Every target above is compiled
+# with -fsanitize=fuzzer-no-link,address,undefined; the fuzz executables link
+# with -fsanitize=fuzzer,address,undefined. UBSan reports abort, so that the
+# fuzzer counts them as findings.
+option(TINYDEM_FUZZ "Build the libFuzzer targets in tests/fuzz (needs Clang)" OFF)
+if(TINYDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TINYDEM_FUZZ=ON needs Clang: configure with CXX=clang++ (compiler here: ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  set(TINYDEM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  get_property(tinydem_fuzz_existing DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${tinydem_fuzz_existing})
+    get_target_property(tinydem_fuzz_type ${t} TYPE)
+    if(tinydem_fuzz_type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
+      target_compile_options(${t} PRIVATE ${TINYDEM_FUZZ_FLAGS})
+    endif()
+    if(tinydem_fuzz_type STREQUAL "EXECUTABLE")
+      target_link_options(${t} PRIVATE -fsanitize=address,undefined)
+    endif()
+  endforeach()
+  file(GLOB TINYDEM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  foreach(src ${TINYDEM_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE tinydem_scenes)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                                           -fno-omit-frame-pointer -g)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
+# --- fuzz targets (end) ---

@@ -1,1 +1,184 @@
-// placeholder: replaced by the renderer
+// One frame, pass by pass (the why of each is in its file):
+//   1. shadow map: spheres and rods seen from the light, depth only;
+//   2. mesh target (4x multisampled): background, opaque mesh; resolved
+//      into the picture, its depth also kept apart;
+//   3. sphere index and exact depth at each pixel centre, over the mesh;
+//   4. spheres lit once per pixel from the indices, blended over the picture;
+//   5. translucent faces back to front, then the overlay; read back.
+#include "renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "framebuffers.hpp"
+#include "gl_context.hpp"
+#include "gl_program.hpp"
+#include "mesh_pass.hpp"
+#include "overlay.hpp"
+#include "sphere_pass.hpp"
+
+namespace tinydem::render {
+
+namespace {
+
+void validate(const RenderSettings& s) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("render settings: " + what); };
+  if (s.width < kMinSide || s.width > kMaxSide || s.height < kMinSide || s.height > kMaxSide)
+    fail("size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " out of range");
+  const CameraSpec& c = s.camera;
+  if (!(c.fov_deg > 0 && c.fov_deg < 180)) fail("fov must be in (0, 180) degrees");
+  if (!(norm(c.up) > 0)) fail("up must not be zero");
+  if (!(c.frame.lo.x <= c.frame.hi.x && c.frame.lo.y <= c.frame.hi.y && c.frame.lo.z <= c.frame.hi.z))
+    fail("frame box must have lo <= hi");
+  if (!c.automatic && norm(cross(c.position - c.target, c.up)) == 0)
+    fail("camera position must differ from the target, off the up axis through it");
+  if (!(s.mesh_opacity >= 0 && s.mesh_opacity <= 1)) fail("mesh_opacity must be in [0, 1]");
+}
+
+// The shadow map has about 0.6 texels per picture pixel: shadows are soft
+// anyway, and every texel a sphere covers costs.
+int shadow_map_size(int width, int height) { return std::clamp(std::max(width, height) * 3 / 5, 512, 2048); }
+
+// The size of one pixel of stb_easy_font, in picture pixels.
+float font_unit(int height) { return std::max(1.0f, std::floor(height / 240.0f)); }
+
+glm::mat4 f(const glm::dmat4& m) { return glm::mat4(m); }
+glm::vec3 f(const glm::dvec3& v) { return glm::vec3(v); }
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kBackground[3] = {0.93f, 0.94f, 0.95f};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderSettings s;
+  GlContext gl;  // before the passes: they need a current context
+  SpherePass spheres;
+  MeshPass mesh;
+  OverlayPass overlay;
+  Framebuffers targets;
+
+  explicit Impl(const RenderSettings& settings)
+      : s(settings),
+        spheres(s.pattern, s.shadows, s.antialias),
+        mesh(s.shadows),
+        targets(s.width, s.height, s.antialias ? 4 : 1, shadow_map_size(s.width, s.height)) {
+    check_gl("renderer setup");
+  }
+};
+
+Renderer::Renderer(const RenderSettings& settings) {
+  validate(settings);
+  impl_ = std::make_unique<Impl>(settings);
+}
+
+Renderer::~Renderer() = default;
+
+const RenderSettings& Renderer::settings() const { return impl_->s; }
+
+View Renderer::view(double time) const {
+  return camera_view(impl_->s.camera, double(impl_->s.width) / impl_->s.height, time);
+}
+
+std::string Renderer::gl_version() const { return impl_->gl.version(); }
+
+Image Renderer::render(const FrameInput& frame) {
+  Impl& m = *impl_;
+  const RenderSettings& s = m.s;
+  const Framebuffers& t = m.targets;
+  m.gl.make_current();
+
+  // Everything is drawn relative to the camera target, in double until then.
+  const double aspect = double(s.width) / s.height;
+  const View v = camera_view(s.camera, aspect, frame.time);
+  const glm::dvec3 origin = v.target;
+  const glm::dmat4 from_origin = glm::translate(glm::dmat4(1.0), origin);
+  const glm::dmat4 view = v.view * from_origin;
+  const glm::dvec3 light = light_direction(s.camera, aspect);
+  const LightView lv = light_view(s.camera, light);
+  const double frame_radius = box_radius(s.camera.frame);
+
+  m.spheres.upload(pack_spheres(frame, s, origin));
+  const MeshLook look{origin, v.eye, box_centre(s.camera.frame), s.mesh_opacity, 0.004 * frame_radius};
+  m.mesh.upload(frame.mesh ? tessellate(*frame.mesh, look) : MeshGeometry{});
+
+  glDisable(GL_CULL_FACE);
+  glDepthFunc(GL_LESS);
+  glClearDepth(1.0);
+
+  // 1. Shadow map.
+  EyeUniforms e;
+  if (s.shadows) {
+    t.bind_shadow();
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    EyeUniforms from_light;
+    from_light.view = f(lv.view * from_origin);
+    from_light.proj = f(lv.proj);
+    from_light.ortho = true;
+    from_light.size = glm::vec2(t.shadow_size());
+    from_light.ray_scale = glm::vec2(static_cast<float>(frame_radius));
+    m.spheres.draw_shadow(from_light);
+    m.mesh.draw_shadow(from_light);
+    // Eye space -> light clip space -> [0, 1]^3.
+    const glm::dmat4 to_unit =
+        glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
+    e.shadows = true;
+    e.shadow_map = t.shadow_texture();
+    e.eye_to_shadow = f(to_unit * lv.proj * lv.view * from_origin * glm::inverse(view));
+    e.normal_offset = static_cast<float>(3.0 * frame_radius / t.shadow_size());  // 1.5 texels
+  }
+  e.view = f(view);
+  e.proj = f(v.proj);
+  e.size = glm::vec2(s.width, s.height);
+  const double tan_half = std::tan(0.5 * s.camera.fov_deg * kPi / 180);
+  e.ray_scale = glm::vec2(static_cast<float>(tan_half * aspect), static_cast<float>(tan_half));
+  e.eye_to_world = glm::mat3(glm::transpose(glm::dmat3(view)));
+  e.light = f(glm::dmat3(view) * light);
+  e.up = f(glm::dmat3(view) * v.up);
+
+  // 2. Background and opaque mesh, multisampled.
+  t.bind_mesh();
+  glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  m.mesh.draw_opaque(e);
+  t.resolve_mesh();
+
+  // 3-4. Spheres.
+  t.bind_index();
+  m.spheres.draw_indices(e);
+  t.bind_picture();
+  glDisable(GL_DEPTH_TEST);
+  m.spheres.shade(e, t.index_texture(), t.mesh_depth_texture());
+
+  // 5. Translucent faces over everything opaque; the overlay on top.
+  glEnable(GL_DEPTH_TEST);
+  m.mesh.draw_translucent(e);
+  glDisable(GL_DEPTH_TEST);
+  m.overlay.draw(overlay_geometry(s, frame, s.width, s.height, font_unit(s.height)), s.width, s.height);
+
+  std::vector<std::uint8_t> rgba(4 * static_cast<std::size_t>(s.width) * s.height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("render");
+
+  Image img;  // top row first, without alpha
+  img.width = s.width;
+  img.height = s.height;
+  img.channels = 3;
+  img.data.resize(3 * static_cast<std::size_t>(s.width) * s.height);
+  for (int y = 0; y < s.height; ++y) {
+    const std::uint8_t* src = &rgba[4 * static_cast<std::size_t>(s.height - 1 - y) * s.width];
+    std::uint8_t* dst = &img.data[3 * static_cast<std::size_t>(y) * s.width];
+    for (int x = 0; x < s.width; ++x)
+      for (int c = 0; c < 3; ++c) dst[3 * x + c] = src[4 * x + c];
+  }
+  return img;
+}
+
+}  // namespace tinydem::render

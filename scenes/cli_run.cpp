@@ -1,4 +1,4 @@
-// `tinydem run SCENE --out DIR [--threads N] [--set section.key=value ...] [--vtk]`
+// `tinydem run SCENE --out DIR [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
 #include <omp.h>
 #include <unistd.h>
 
@@ -7,11 +7,13 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "../solver/effects.hpp"
 #include "cli.hpp"
 #include "frame_writer.hpp"
 #include "input_error.hpp"
+#include "pictures.hpp"
 #include "simulation.hpp"
 
 namespace tinydem {
@@ -22,6 +24,8 @@ struct RunArgs {
   std::string scene, out;
   int threads = 0;
   bool vtk = false;
+  bool render = true;               // DIR/frame%06d.png (pictures.hpp)
+  std::array<int, 2> size{0, 0};    // --size; 0: the scene's render.size
   std::vector<std::string> overrides;
 };
 
@@ -47,6 +51,8 @@ RunArgs parse(const Args& args) {
     else if (a == "--threads") r.threads = parse_count(a, value(), 1, 1024);
     else if (a == "--set") r.overrides.push_back(value());
     else if (a == "--vtk") r.vtk = true;
+    else if (a == "--no-render") r.render = false;
+    else if (a == "--size") r.size = parse_size(a, value());
     else if (!a.empty() && a[0] == '-') throw InputError("run: unknown option '" + a + "'");
     else if (r.scene.empty()) r.scene = a;
     else throw InputError("run: unexpected argument '" + a + "' (one scene per run)");
@@ -117,12 +123,15 @@ int cli_run(const Args& args) {
   std::signal(SIGTERM, on_interrupt);
 
   FrameWriter writer(out, a.vtk);
+  std::unique_ptr<RunPictures> pictures;  // rendered after each CSV frame, encoded on a worker thread
+  if (a.render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
   Progress progress(sim.total_steps());
   // Travel per step against the smallest radius: a particle that moves more
   // than a fair fraction of it per step can tunnel through a thin wall.
   const double travel_limit = 0.2 * sim.estimates().r_min;
   bool warned_travel = false;
   writer.write(0, sim);
+  if (pictures) pictures->write(0, sim);
   for (int frame = 1; frame <= scene.frames; ++frame) {
     const std::int64_t target = sim.frame_step(frame);
     while (sim.world().step_count() < target) {
@@ -145,14 +154,17 @@ int cli_run(const Args& args) {
       }
     }
     writer.write(frame, sim);
+    if (pictures) pictures->write(frame, sim);
   }
   progress.finish();
+  if (pictures) pictures->finish();
   const World& w = sim.world();
   std::printf("tinydem: done in %.2f s: %zu particles, %zu removed (left the domain)%s, %lld neighbour rebuilds\n",
               progress.seconds(), w.particles().size(), w.removed(),
               w.removed_nonfinite() ? " of which some had non-finite state" : "",
               static_cast<long long>(w.rebuilds()));
   std::printf("tinydem: frames in %s/particles%%06d.csv, energies in %s/energy.csv\n", out.c_str(), out.c_str());
+  if (pictures) std::printf("tinydem: pictures in %s/frame%%06d.png\n", out.c_str());
   return 0;
 }
 

@@ -11,8 +11,14 @@ namespace {
 
 const char* const kUsage =
     "usage: tinydem <command> [options]\n"
-    "  run SCENE [--out DIR] [--threads N] [--set section.key=value ...] [--vtk]\n"
-    "      SCENE is a scene file or a built-in scene name; DIR defaults to out/<scene name>\n"
+    "  run SCENE [--out DIR] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]\n"
+    "      SCENE is a scene file or a built-in scene name; DIR defaults to out/<scene name>;\n"
+    "      pictures DIR/frame%06d.png unless --no-render (see docs/rendering.md)\n"
+    "  render DIR [--out DIR2] [--size WxH] [--set camera.key=value|render.key=value ...]\n"
+    "      draw DIR/particles%06d.csv again as DIR2/frame%06d.png (DIR2 defaults to DIR)\n"
+    "  compare A.png B.png [--tolerance T] [--max-pixels N]\n"
+    "      pixels differing by more than T (0-255), largest difference, PSNR; exit 1 beyond N pixels\n"
+    "  movie DIR [--fps F] [--out FILE.mp4]   DIR/frame%06d.png into an MP4 (needs ffmpeg)\n"
     "  scenes      list the built-in scenes\n"
     "  help        this text\n";
 
@@ -28,6 +34,9 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return tinydem::cli_run(args);
     if (command == "scenes") return tinydem::cli_scenes(args);
+    if (command == "render") return tinydem::cli_render(args);
+    if (command == "compare") return tinydem::cli_compare(args);
+    if (command == "movie") return tinydem::cli_movie(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -1,6 +1,8 @@
 // A scene as plain data: what a scene file says, validated, in SI units.
 #pragma once
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,29 @@ struct SpawnSpec {
   int rate = 100;                // insertion attempts per step
   std::uint64_t seed = 1;
 };
+
+// [camera], optional, every key optional (docs/rendering.md). Without a
+// position the camera frames `frame` automatically.
+struct CameraKeys {
+  std::optional<Vec3> position, target, up;  // target omitted: the centre of frame; up: against gravity
+  double fov = 35;                // vertical field of view, degrees
+  double orbit = 0;               // degrees per simulated second about up through the target
+  std::optional<Box> frame;       // omitted: what the scene occupies (mesh, particles, spawn boxes)
+};
+
+// [render], optional, every key optional (docs/rendering.md).
+struct RenderKeys {
+  std::optional<std::array<int, 2>> size;       // pixels; --size overrides
+  std::string color_by = "id";                  // id | radius | speed | none
+  std::optional<std::array<double, 2>> range;   // of radius (m) or speed (m/s); omitted: from the scene
+  std::string pattern = "checker";              // checker | beachball | plain
+  bool overlay = true, antialias = true, shadows = true;
+  std::optional<std::string> title;             // omitted: the scene name
+  double mesh_opacity = 0.3;
+};
+
+// The largest side --size and render.size accept, and the smallest.
+constexpr int kImageSideMin = 16, kImageSideMax = 8192;
 
 struct Scene {
   std::string file;   // path of the scene file as given
@@ -40,12 +65,25 @@ struct Scene {
   std::vector<SpawnSpec> spawns;
   Mesh mesh;                // all [[mesh]] entries; one group per entry
   std::vector<std::string> group_names;  // per mesh group: its `group` key, or "mesh<k>"
+
+  CameraKeys camera;        // [camera]
+  RenderKeys render;        // [render]
 };
 
 // Reads and validates a scene file. overrides are "section.key=value" strings
 // (the command line's --set) applied before validation; value is TOML.
 // Throws InputError with a one-line message naming the file and the line or key.
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Reads a file of only [camera] and [render] tables (the render.toml a run
+// leaves in its output directory); a path that does not exist reads as an
+// empty file. overrides ("camera.key=value", "render.key=value") apply first.
+// Throws InputError like read_scene.
+struct PictureKeys {
+  CameraKeys camera;
+  RenderKeys render;
+};
+PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Reads an OFF or STL mesh (by extension, case-insensitive) into elements
 // with the given radius; OFF faces may have 1-4 vertices and an optional

@@ -252,9 +252,10 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
   const std::string section = lhs.substr(0, dot), key = trim(lhs.substr(dot + 1));
 
   if (section == "particle" || section == "spawn" || section == "mesh")
-    bad("[[" + section + "]] is an array of tables; --set changes only [run], [material] and [wall_material]");
-  if (section != "run" && section != "material" && section != "wall_material")
-    bad("unknown section '" + section + "'; allowed: run, material, wall_material");
+    bad("[[" + section + "]] is an array of tables; --set changes only [run], [material], [wall_material], [camera] and [render]");
+  if (section != "run" && section != "material" && section != "wall_material" && section != "camera" &&
+      section != "render")
+    bad("unknown section '" + section + "'; allowed: run, material, wall_material, camera, render");
 
   toml::table parsed;
   try {
@@ -274,7 +275,7 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
 
 // --- sections ---
 
-const std::vector<std::string> kTableSections = {"run", "material", "wall_material"};
+const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render"};
 const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh"};
 
 bool is_one_of(const std::string& s, const std::vector<std::string>& list) {
@@ -287,7 +288,9 @@ void check_sections(const Reader& r, const toml::table& root) {
     if (is_one_of(key, kTableSections)) {
       if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
     } else if (!is_one_of(key, kArraySections)) {
-      r.fail(&v, key, "unknown section; allowed: [run], [material], [wall_material], [[particle]], [[spawn]], [[mesh]]");
+      r.fail(&v, key,
+             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [[particle]], "
+             "[[spawn]], [[mesh]]");
     }
   }
 }
@@ -548,7 +551,94 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
   scene.mesh.elements.insert(scene.mesh.elements.end(), elements.begin(), elements.end());
 }
 
+// --- [camera] and [render]: how pictures look (docs/rendering.md) ---
+
+bool boolean(const Reader& r, const Section& s, const char* key, bool fallback) {
+  const toml::node* n = r.find(s, key, false);
+  if (!n) return fallback;
+  const auto* b = n->as_boolean();
+  if (!b) r.fail(n, s.name + "." + key, "expected true or false");
+  return b->get();
+}
+
+std::string choice(const Reader& r, const Section& s, const char* key, const std::vector<std::string>& allowed,
+                   const std::string& fallback) {
+  const toml::node* n = r.find(s, key, false);
+  if (!n) return fallback;
+  const std::string value = r.string(*n, s.name + "." + key);
+  if (!is_one_of(value, allowed)) r.fail(n, s.name + "." + key, "unknown value '" + value + "'; allowed: " + join(allowed));
+  return value;
+}
+
+CameraKeys read_camera(const Reader& r, const Section& s) {
+  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
+  CameraKeys c;
+  if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
+  if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
+  if (const toml::node* n = r.find(s, "up", false)) {
+    c.up = r.vec3(s, "up");
+    if (!(norm(*c.up) > 0)) r.fail(n, "camera.up", "expected a nonzero vector");
+  }
+  c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
+  c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
+  if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
+  if (c.position && c.target) {
+    const toml::node* n = r.find(s, "position", false);
+    if (*c.position == *c.target) r.fail(n, "camera.position", "must differ from camera.target");
+    if (c.up && norm(cross(*c.position - *c.target, *c.up)) == 0)
+      r.fail(n, "camera.position", "the line of sight is parallel to camera.up");
+  }
+  return c;
+}
+
+RenderKeys read_render(const Reader& r, const Section& s) {
+  r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity"});
+  RenderKeys k;
+  if (const toml::node* n = r.find(s, "size", false)) {
+    const toml::array* a = n->as_array();
+    const std::string expected = "expected [width, height], integers in [" + std::to_string(kImageSideMin) + ", " +
+                                 std::to_string(kImageSideMax) + "]";
+    if (!a || a->size() != 2) r.fail(n, "render.size", expected);
+    std::array<int, 2> size{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!a->get(i)->is_integer()) r.fail(a->get(i), "render.size", expected);
+      size[i] = static_cast<int>(r.integer(*a->get(i), "render.size", kImageSideMin, kImageSideMax));
+    }
+    k.size = size;
+  }
+  k.color_by = choice(r, s, "color_by", {"id", "radius", "speed", "none"}, k.color_by);
+  if (const toml::node* n = r.find(s, "range", false)) {
+    const auto lh = r.numbers<2>(*n, "render.range");
+    if (!(lh[0] < lh[1])) r.fail(n, "render.range", "expected [lo, hi] with lo < hi");
+    k.range = lh;
+  }
+  k.pattern = choice(r, s, "pattern", {"checker", "beachball", "plain"}, k.pattern);
+  k.overlay = boolean(r, s, "overlay", k.overlay);
+  k.antialias = boolean(r, s, "antialias", k.antialias);
+  k.shadows = boolean(r, s, "shadows", k.shadows);
+  if (const toml::node* n = r.find(s, "title", false)) k.title = r.string(*n, "render.title");
+  k.mesh_opacity = r.number(s, "mesh_opacity", Range{0, 1, false, false, "in [0, 1]"}, k.mesh_opacity);
+  return k;
+}
+
 }  // namespace
+
+PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides) {
+  const Reader r(path);
+  std::error_code ec;
+  toml::table root;
+  if (fs::exists(path, ec) && !(fs::is_regular_file(path, ec) && fs::file_size(path, ec) == 0)) root = r.parse();
+  for (const std::string& o : overrides) apply_override(r, root, o);
+  for (auto&& [k, v] : root) {
+    const std::string key(k.str());
+    if (key != "camera" && key != "render") r.fail(&v, key, "unknown section; allowed: [camera], [render]");
+    if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
+  }
+  PictureKeys keys;
+  if (auto s = table_section(r, root, "camera", false)) keys.camera = read_camera(r, *s);
+  if (auto s = table_section(r, root, "render", false)) keys.render = read_render(r, *s);
+  return keys;
+}
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
   const Reader r(path);
@@ -568,6 +658,8 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   if (particles_file) read_particles_file(r, *particles_file, scene);
   for (const Section& s : entries(r, root, "spawn")) scene.spawns.push_back(read_spawn(r, s));
   for (const Section& s : entries(r, root, "mesh")) read_mesh_entry(r, s, scene);
+  if (auto s = table_section(r, root, "camera", false)) scene.camera = read_camera(r, *s);
+  if (auto s = table_section(r, root, "render", false)) scene.render = read_render(r, *s);
 
   if (!scene.mesh.elements.empty()) scene.effects |= kMesh;
   if (scene.material.viscosity == 0) scene.effects &= ~kDrag;  // drag with eta = 0 would cost and do nothing

@@ -293,7 +293,7 @@ TEST_CASE("cli: a run writes frames 0..frames and energy.csv", "[cli]") {
   TempDir tmp;
   const std::string scene = tmp.write("scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
-  const Run r = run_tinydem({"run", scene, "--out", out.string()}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
@@ -316,7 +316,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
   const std::string scene =
       tmp.write("fall.toml", run_section(frames) + kMaterial + particle("[0, 0, 1]", 0.001));
   const fs::path out = tmp.dir / "out";
-  const Run r = run_tinydem({"run", scene, "--out", out.string()}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
@@ -357,7 +357,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
                       "domain = [[-0.1, -0.1, -0.05], [0.1, 0.1, 1.5]]\nparticles_file = \"out/particles000004.csv\"\n" +
                           kMaterial);
   const fs::path out2 = tmp.dir / "out2";
-  const Run r2 = run_tinydem({"run", resumed, "--out", out2.string()}, tmp.dir);
+  const Run r2 = run_tinydem({"run", resumed, "--out", out2.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r2.err);
   REQUIRE(r2.code == 0);
   CHECK(slurp(frame_file(out2, 0)) == slurp(frame_file(out, frames)));
@@ -369,7 +369,7 @@ TEST_CASE("cli: --set run.frames changes the number of frames", "[cli]") {
   TempDir tmp;
   const std::string scene = tmp.write("scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
-  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--set", "run.frames=3"}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--set", "run.frames=3", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
@@ -406,8 +406,8 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
                       wall_x_hi + wall_y_lo + wall_y_hi + spawn);
 
   const fs::path one = tmp.dir / "one", two = tmp.dir / "two";
-  const Run r1 = run_tinydem({"run", scene, "--out", one.string(), "--threads", "1"}, tmp.dir);
-  const Run r2 = run_tinydem({"run", scene, "--out", two.string(), "--threads", "2"}, tmp.dir);
+  const Run r1 = run_tinydem({"run", scene, "--out", one.string(), "--threads", "1", "--no-render"}, tmp.dir);
+  const Run r2 = run_tinydem({"run", scene, "--out", two.string(), "--threads", "2", "--no-render"}, tmp.dir);
   INFO("stderr 1: " << r1.err << "stderr 2: " << r2.err);
   REQUIRE(r1.code == 0);
   REQUIRE(r2.code == 0);
@@ -432,7 +432,7 @@ TEST_CASE("cli: --vtk writes a .vtp per frame and a .pvd listing them", "[cli]")
   const int frames = 3;
   const std::string scene = tmp.write("scene.toml", small_scene(frames));
   const fs::path out = tmp.dir / "out";
-  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--vtk"}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--vtk", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
@@ -473,7 +473,7 @@ TEST_CASE("cli: a particle that leaves the domain is removed and counted", "[cli
       "escape.toml", run_section(2, "[0, 0, 0]", "[[-0.1, -0.1, -0.1], [0.1, 0.1, 0.1]]") + kMaterial +
                          particle("[0, 0, 0]", 0.001) + particle("[0.05, 0, 0]", 0.001, "[100, 0, 0]"));
   const fs::path out = tmp.dir / "out";
-  const Run r = run_tinydem({"run", scene, "--out", out.string()}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
@@ -637,7 +637,7 @@ TEST_CASE("cli: an unwritable output directory fails with one line naming it", "
   // last line is the error.
   const fs::path out = tmp.dir / "out";
   fs::create_directories(out / "particles000002.csv");
-  const Run r = run_tinydem({"run", scene, "--out", out.string()}, tmp.dir);
+  const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
   REQUIRE(r.exited);
   CHECK(r.code != 0);

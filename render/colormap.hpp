@@ -1,0 +1,19 @@
+// Base colours of particles: a categorical palette by id, or the viridis
+// map (perceptually uniform, readable in grey and by colour-blind viewers).
+#pragma once
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "settings.hpp"
+
+namespace tinydem::render {
+
+glm::vec3 viridis(double t);            // t in [0, 1], clamped
+glm::vec3 id_color(std::uint32_t id);   // one of 9 distinct colours, scattered over ids
+glm::vec3 uniform_color();
+
+// Where value falls in [lo, hi], clamped to [0, 1] (0.5 when lo == hi).
+double normalized(double value, double lo, double hi);
+
+}  // namespace tinydem::render

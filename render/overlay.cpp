@@ -1,0 +1,148 @@
+#include "overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+#include "colormap.hpp"
+#include "gl_program.hpp"
+#include "shaders.hpp"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#include <stb_easy_font.h>
+#pragma GCC diagnostic pop
+
+namespace tinydem::render {
+
+namespace {
+
+const float kInk[4] = {0.08f, 0.08f, 0.10f, 1.0f};
+const float kPanel[4] = {1.0f, 1.0f, 1.0f, 0.72f};
+constexpr float kLine = 12;  // stb_easy_font's line height, in font pixels; glyphs are about 7 tall
+
+struct Painter {
+  std::vector<OverlayVertex>& out;
+  float unit;
+
+  void quad(float x0, float y0, float x1, float y1, const float* c0, const float* c1 = nullptr) {
+    if (!c1) c1 = c0;  // c0 along the top edge, c1 along the bottom edge
+    const OverlayVertex a{{x0, y0}, {c0[0], c0[1], c0[2], c0[3]}}, b{{x1, y0}, {c0[0], c0[1], c0[2], c0[3]}};
+    const OverlayVertex c{{x1, y1}, {c1[0], c1[1], c1[2], c1[3]}}, d{{x0, y1}, {c1[0], c1[1], c1[2], c1[3]}};
+    out.insert(out.end(), {a, b, c, a, c, d});
+  }
+
+  // Text with its top left at (x, y); only printable ASCII (others become '?').
+  void text(float x, float y, std::string s) {
+    for (char& ch : s)
+      if (ch < 32 || ch > 126) ch = '?';
+    std::vector<char> buffer(s.size() * 600 + 64);  // stb_easy_font: at most ~500 bytes per character
+    const int quads = stb_easy_font_print(0, 0, s.data(), nullptr, buffer.data(), static_cast<int>(buffer.size()));
+    const float* v = reinterpret_cast<const float*>(buffer.data());  // 4 vertices of 16 bytes per quad
+    for (int q = 0; q < quads; ++q, v += 16)
+      quad(x + unit * v[0], y + unit * v[1], x + unit * v[8], y + unit * v[9], kInk);
+  }
+
+  float width(std::string s) const {
+    for (char& ch : s)
+      if (ch < 32 || ch > 126) ch = '?';
+    return unit * static_cast<float>(stb_easy_font_width(s.data()));
+  }
+};
+
+std::string format(const char* f, double x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, f, x);
+  return buffer;
+}
+
+void info_panel(Painter& p, const RenderSettings& s, const FrameInput& f) {
+  std::vector<std::string> lines;
+  if (!s.title.empty()) lines.push_back(s.title);
+  lines.push_back((f.has_time ? "t = " + format("%.4g", f.time) + " s   " : "") + "frame " + std::to_string(f.frame));
+  lines.push_back(std::to_string(f.count()) + (f.count() == 1 ? " particle" : " particles"));
+
+  const float u = p.unit, margin = 6 * u, pad = 3 * u;
+  float w = 0;
+  for (const std::string& l : lines) w = std::max(w, p.width(l));
+  const float h = (kLine * (lines.size() - 1) + 7) * u;
+  p.quad(margin, margin, margin + w + 2 * pad, margin + h + 2 * pad, kPanel);
+  for (std::size_t k = 0; k < lines.size(); ++k) p.text(margin + pad, margin + pad + kLine * u * k, lines[k]);
+}
+
+// In the bottom right corner: the name and unit, the bar (viridis from hi at
+// the top to lo at the bottom) and the two ends of the range.
+void color_bar(Painter& p, const RenderSettings& s, int width, int height) {
+  const std::string name = s.color_by == ColorBy::Speed ? "speed m/s" : "radius m";
+  const std::string hi = format("%.3g", s.range_hi), lo = format("%.3g", s.range_lo);
+  const float u = p.unit, margin = 6 * u, pad = 3 * u, bar_w = 6 * u;
+  const float bar_h = std::max(0.3f * height, 3 * kLine * u);
+  const float label_w = std::max(p.width(hi), p.width(lo));
+  const float panel_w = std::max(p.width(name), bar_w + 2 * u + label_w) + 2 * pad;
+  const float panel_h = kLine * u + bar_h + 2 * pad;
+  const float x0 = width - margin - panel_w, y0 = height - margin - panel_h;
+  const float bar_x = x0 + pad, bar_y = y0 + pad + kLine * u;
+  p.quad(x0, y0, x0 + panel_w, y0 + panel_h, kPanel);
+  p.text(x0 + pad, y0 + pad, name);
+  constexpr int kSteps = 32;
+  for (int k = 0; k < kSteps; ++k) {
+    const glm::vec3 top = viridis(1.0 - double(k) / kSteps), bottom = viridis(1.0 - double(k + 1) / kSteps);
+    const float ct[4] = {top.r, top.g, top.b, 1}, cb[4] = {bottom.r, bottom.g, bottom.b, 1};
+    p.quad(bar_x, bar_y + bar_h * k / kSteps, bar_x + bar_w, bar_y + bar_h * (k + 1) / kSteps, ct, cb);
+  }
+  p.text(bar_x + bar_w + 2 * u, bar_y, hi);
+  p.text(bar_x + bar_w + 2 * u, bar_y + bar_h - 7 * u, lo);
+}
+
+}  // namespace
+
+std::vector<OverlayVertex> overlay_geometry(const RenderSettings& s, const FrameInput& f, int width, int height,
+                                            float unit) {
+  std::vector<OverlayVertex> out;
+  if (!s.overlay) return out;
+  Painter p{out, unit};
+  info_panel(p, s, f);
+  if (s.color_by == ColorBy::Radius || s.color_by == ColorBy::Speed) color_bar(p, s, width, height);
+  return out;
+}
+
+OverlayPass::OverlayPass() {
+  program_ = link_program("overlay", shaders::overlay_vertex(), shaders::overlay_fragment());
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &buffer_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  const GLsizei stride = sizeof(OverlayVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, pos)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(OverlayVertex, color)));
+  glBindVertexArray(0);
+  check_gl("overlay setup");
+}
+
+OverlayPass::~OverlayPass() {
+  glDeleteBuffers(1, &buffer_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+}
+
+void OverlayPass::draw(const std::vector<OverlayVertex>& triangles, int width, int height) const {
+  if (triangles.empty()) return;
+  glUseProgram(program_);
+  set_uniform(program_, "u_size", glm::vec2(width, height));
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(OverlayVertex)), triangles.data(),
+               GL_STREAM_DRAW);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size()));
+  glDisable(GL_BLEND);
+}
+
+}  // namespace tinydem::render
