@@ -1,4 +1,5 @@
 // `tinydem run SCENE --out DIR [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
+// `tinydem run SCENE --resume DIR [...]`: continue an interrupted run from its last complete frame.
 #include <omp.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "frame_writer.hpp"
 #include "input_error.hpp"
 #include "pictures.hpp"
+#include "restart_file.hpp"
 #include "simulation.hpp"
 
 namespace tinydem {
@@ -22,6 +24,7 @@ namespace {
 
 struct RunArgs {
   std::string scene, out;
+  bool resume = false;              // --resume DIR: continue the run in DIR
   int threads = 0;
   bool vtk = false;
   bool render = true;               // DIR/frame%06d.png (pictures.hpp)
@@ -47,7 +50,12 @@ RunArgs parse(const Args& args) {
       if (k + 1 >= args.size()) throw InputError(a + ": expected a value after it");
       return args[++k];
     };
-    if (a == "--out") r.out = value();
+    if (a == "--out" || a == "--resume") {
+      const std::string dir = value();
+      if (!r.out.empty() && r.out != dir) throw InputError(a + ": names another directory than --out/--resume");
+      r.out = dir;
+      r.resume |= a == "--resume";
+    }
     else if (a == "--threads") r.threads = parse_count(a, value(), 1, 1024);
     else if (a == "--set") r.overrides.push_back(value());
     else if (a == "--vtk") r.vtk = true;
@@ -104,6 +112,22 @@ void print_header(const Simulation& sim, const std::string& out) {
   for (const std::string& w : e.warnings) std::fprintf(stderr, "tinydem: warning: %s\n", w.c_str());
 }
 
+// A step that moves the fastest initial particle more than half the smallest
+// radius can carry it through a thin wall in one step: refuse to start, and
+// say which step would do.
+void refuse_tunnelling_step(const Simulation& sim) {
+  const StepEstimates& e = sim.estimates();
+  if (e.r_min <= 0 || e.impact_speed <= 0) return;
+  const double travel = e.impact_speed * e.dt;
+  if (travel <= 0.5 * e.r_min) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "run.dt: %.4g s moves a particle at %.4g m/s %.3g smallest radii per step, it may tunnel through "
+                "walls; expected run.dt <= %.3g s",
+                e.dt, e.impact_speed, travel / e.r_min, 0.2 * e.r_min / e.impact_speed);
+  throw InputError(sim.scene().file + ": " + text);
+}
+
 }  // namespace
 
 int cli_run(const Args& args) {
@@ -118,21 +142,49 @@ int cli_run(const Args& args) {
   if (ec) throw std::runtime_error(out + ": cannot create output directory: " + ec.message());
 
   Simulation sim(scene);
+  refuse_tunnelling_step(sim);
   print_header(sim, out);
+  const std::uint64_t fingerprint = scene_fingerprint(scene.file, a.overrides);
+  const std::string restart_path = out + "/restart.bin";
+  int first = 0;
+  if (a.resume) {
+    first = read_restart(restart_path, sim, fingerprint);
+    std::printf("tinydem: resuming at frame %d (t = %g s)\n", first, sim.world().time());
+  }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
 
-  FrameWriter writer(out, a.vtk);
+  FrameWriter writer(out, a.vtk, a.resume);
   std::unique_ptr<RunPictures> pictures;  // rendered after each CSV frame, encoded on a worker thread
   if (a.render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
+  if (a.resume) {
+    writer.resume(first);
+    if (pictures) pictures->resume(sim);
+  }
+  // A frame's restart file is written once all its other files are: the
+  // pictures are encoded on a worker, so it waits until the next frame is due
+  // (by then the worker is long done) or the end of the run.
+  std::string pending_restart;
+  auto flush_restart = [&]() {
+    if (pending_restart.empty()) return;
+    if (pictures) pictures->finish();
+    write_restart(restart_path, pending_restart);
+    pending_restart.clear();
+  };
+  auto write_frame = [&](int frame) {
+    flush_restart();
+    writer.write(frame, sim);
+    if (pictures) pictures->write(frame, sim);
+    pending_restart = encode_restart(sim, frame, fingerprint);
+  };
+
   Progress progress(sim.total_steps());
   // Travel per step against the smallest radius: a particle that moves more
   // than a fair fraction of it per step can tunnel through a thin wall.
   const double travel_limit = 0.2 * sim.estimates().r_min;
   bool warned_travel = false;
-  writer.write(0, sim);
-  if (pictures) pictures->write(0, sim);
-  for (int frame = 1; frame <= scene.frames; ++frame) {
+  if (!a.resume) write_frame(0);
+  for (int frame = first + 1; frame <= scene.frames; ++frame) {
     const std::int64_t target = sim.frame_step(frame);
     while (sim.world().step_count() < target) {
       sim.advance_to(std::min(target, sim.world().step_count() + 200));
@@ -148,14 +200,16 @@ int cli_run(const Args& args) {
       }
       if (g_interrupted) {
         progress.finish();
-        std::fprintf(stderr, "tinydem: interrupted at t = %g s; frames 0..%d in %s are complete\n",
-                     sim.world().time(), frame - 1, out.c_str());
+        flush_restart();
+        std::fprintf(stderr,
+                     "tinydem: interrupted at t = %g s; frames 0..%d in %s are complete (continue with --resume %s)\n",
+                     sim.world().time(), frame - 1, out.c_str(), out.c_str());
         return 130;
       }
     }
-    writer.write(frame, sim);
-    if (pictures) pictures->write(frame, sim);
+    write_frame(frame);
   }
+  flush_restart();
   progress.finish();
   if (pictures) pictures->finish();
   const World& w = sim.world();

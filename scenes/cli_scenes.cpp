@@ -29,7 +29,7 @@ std::vector<std::string> builtin_scenes() {
 }
 
 std::string resolve_scene(const std::string& name_or_path) {
-  if (fs::exists(name_or_path)) return name_or_path;
+  if (fs::is_regular_file(name_or_path)) return name_or_path;
   const fs::path builtin = scenes_dir() / (name_or_path + ".toml");
   if (name_or_path.find('/') == std::string::npos && fs::exists(builtin)) return builtin.string();
   std::string known;

@@ -14,7 +14,10 @@ class FrameWriter {
  public:
   // Removes the frames an earlier run left in dir (only files of the names
   // this writer and the renderer produce), so that two runs never mix.
-  FrameWriter(std::string dir, bool vtk);
+  FrameWriter(std::string dir, bool vtk, bool resume = false);
+  // Continuing a run from frame: takes energy.csv's rows up to that frame
+  // (and the .pvd list) as the earlier run wrote them.
+  void resume(int frame);
   void write(int frame, const Simulation& sim);
   static std::string frame_name(const char* stem, int frame, const char* ext);
 

@@ -340,12 +340,24 @@ RunPictures::RunPictures(const std::string& dir, const Scene& scene, std::array<
 
 RunPictures::~RunPictures() = default;  // the worker writes what is queued
 
+namespace {
+std::vector<Element> active_elements(const Mesh& m) {
+  std::vector<Element> out;
+  for (const Element& e : m.elements)
+    if (active(m, e)) out.push_back(e);
+  return out;
+}
+}  // namespace
+
+void RunPictures::resume(const Simulation& sim) {
+  mesh_written_ = active_elements(sim.world().mesh());
+  any_mesh_written_ = !mesh_written_.empty();
+}
+
 void RunPictures::write(int frame, const Simulation& sim) {
   const World& w = sim.world();
   // The mesh a re-render needs, whenever it differs from the last one written.
-  std::vector<Element> mesh;
-  for (const Element& e : w.mesh().elements)
-    if (active(w.mesh(), e)) mesh.push_back(e);
+  std::vector<Element> mesh = active_elements(w.mesh());
   auto same = [](const Element& a, const Element& b) {
     return a.shape == b.shape && a.radius == b.radius && a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2] &&
            a.v[3] == b.v[3];

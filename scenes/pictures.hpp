@@ -76,6 +76,9 @@ class RunPictures {
   ~RunPictures();
   void write(int frame, const Simulation& sim);
   void finish();  // waits for the last pictures; rethrows a write error
+  // After a restart: the mesh of the restored frame counts as written, as it
+  // was in the run that is being continued.
+  void resume(const Simulation& sim);
 
  private:
   std::string dir_;

@@ -182,7 +182,7 @@ std::uint64_t scene_fingerprint(const std::string& scene_file, const std::vector
   return h;
 }
 
-void write_restart(const std::string& path, const Simulation& sim, int frame, std::uint64_t fingerprint) {
+std::string encode_restart(const Simulation& sim, int frame, std::uint64_t fingerprint) {
   const WorldState s = sim.world().state();
   Writer w;
   w.bytes.append(kMagic, sizeof kMagic);
@@ -209,8 +209,13 @@ void write_restart(const std::string& path, const Simulation& sim, int frame, st
     w.put(sp.state());
   }
   w.put(fnv1a(14695981039346656037ull, w.bytes.data(), w.bytes.size()));  // checksum of all before it
+  return std::move(w.bytes);
+}
+
+void write_restart(const std::string& path, const std::string& bytes) {
   write_file_atomically(path, [&](std::FILE* f) {
-    if (std::fwrite(w.bytes.data(), 1, w.bytes.size(), f) != w.bytes.size()) throw std::system_error(errno, std::generic_category());
+    if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size())
+      throw std::system_error(errno, std::generic_category());
   });
 }
 

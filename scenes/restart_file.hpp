@@ -14,8 +14,10 @@ namespace tinydem {
 // FNV-1a over the scene file's bytes and the --set overrides.
 std::uint64_t scene_fingerprint(const std::string& scene_file, const std::vector<std::string>& overrides);
 
+// The restart file's bytes for sim at a frame.
+std::string encode_restart(const Simulation& sim, int frame, std::uint64_t fingerprint);
 // Written atomically. Throws std::runtime_error naming the path on failure.
-void write_restart(const std::string& path, const Simulation& sim, int frame, std::uint64_t fingerprint);
+void write_restart(const std::string& path, const std::string& bytes);
 
 // Restores sim (built from the same scene) and returns the frame the file
 // was written at. Throws InputError naming the file when it is missing,

@@ -2,10 +2,6 @@
 // files a run writes (CSV frames, energy.csv, VTK), its physics in the simplest
 // case, thread-count independence, and the one-line, exit-code-2 contract for
 // bad input of every kind.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -18,51 +14,23 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "child_process.hpp"
 
 using Catch::Contains;
-namespace fs = std::filesystem;
+using namespace tinydem_test;
 
 namespace {
+
+// A file of the given content in the test's directory; its path.
+std::string write_in(const TempDir& tmp, const std::string& name, const std::string& content) {
+  write_text(tmp.dir / name, content);
+  return tmp.path(name);
+}
 
 const char* const kParticleHeader = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
 const char* const kEnergyHeader = "time,kinetic,rotational,potential,elastic,particles,contacts,max_overlap_ratio,removed";
 
 // --- files ---
-
-// A fresh directory under the system's temporary directory, removed afterwards.
-struct TempDir {
-  fs::path dir;
-
-  TempDir() {
-    static unsigned counter = 0;
-    dir = fs::temp_directory_path() /
-          ("tinydem_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  std::string write(const std::string& name, const std::string& content) const {
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -157,68 +125,6 @@ std::string with(std::string text, const std::string& from, const std::string& t
 
 // --- running tinydem ---
 
-struct Run {
-  bool exited = false;  // false: killed by a signal
-  int code = -1;        // exit code when exited
-  std::string out, err;
-};
-
-// Runs `tinydem args...` with stdout and stderr captured to files in capture_dir.
-// fork/exec (no shell), so arguments need no quoting. TINYDEM_SCENES is dropped
-// from the child's environment so that built-in scenes come from the source tree.
-Run run_tinydem(const std::vector<std::string>& args, const fs::path& capture_dir) {
-  const std::string out_path = (capture_dir / "stdout.txt").string();
-  const std::string err_path = (capture_dir / "stderr.txt").string();
-  std::vector<std::string> argv_s{TINYDEM_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<char*> envp;
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "TINYDEM_SCENES=", 15) != 0) envp.push_back(*e);
-  envp.push_back(nullptr);
-
-  // Everything the child needs is prepared before fork: between fork and exec
-  // only async-signal-safe calls (the test process may have OpenMP threads).
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const int in = ::open("/dev/null", O_RDONLY);
-    const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || out < 0 || err < 0) ::_exit(127);
-    ::dup2(in, 0);
-    ::dup2(out, 1);
-    ::dup2(err, 2);
-    ::execve(argv[0], argv.data(), envp.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
-  Run r;
-  r.exited = WIFEXITED(status);
-  r.code = r.exited ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out_path);
-  r.err = slurp(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return r;
-}
-
-// The run failed cleanly with exit code `code` and exactly one line on stderr
-// that contains every one of parts.
-void check_one_line_error(const Run& r, int code, const std::vector<std::string>& parts) {
-  INFO("stderr: " << r.err);
-  INFO("stdout: " << r.out);
-  REQUIRE(r.exited);
-  CHECK(r.code == code);
-  REQUIRE(!r.err.empty());
-  CHECK(r.err.back() == '\n');
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  for (const std::string& p : parts) CHECK_THAT(r.err, Contains(p));
-}
-
 // --- scenes ---
 
 // Soft glass-like beads (as in the built-in "pour"); dt = 1e-5 s, 200 steps.
@@ -291,7 +197,7 @@ void check_run_output(const fs::path& out, int frames, std::size_t particles, do
 
 TEST_CASE("cli: a run writes frames 0..frames and energy.csv", "[cli]") {
   TempDir tmp;
-  const std::string scene = tmp.write("scene.toml", small_scene(4));
+  const std::string scene = write_in(tmp, "scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -299,11 +205,10 @@ TEST_CASE("cli: a run writes frames 0..frames and energy.csv", "[cli]") {
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Contains("scene scene"));
   check_run_output(out, 4, 5, 0.002, 1e-5);
-  // The resting beads touch the floor and each other. (Not checked at frame 0:
-  // the solver builds its contact lists on the first step, so frame 0 reports none.)
+  // The beads, placed just touching, settle onto the floor and each other.
   CHECK(column(read_csv(out / "energy.csv"), 4, "contacts") == 3);
-  // Only frames and energy.csv: no temporary files are left behind.
-  std::vector<std::string> expected{"energy.csv"};
+  // Only frames, energy.csv and the restart file: no temporary files are left behind.
+  std::vector<std::string> expected{"energy.csv", "restart.bin"};
   for (int k = 0; k <= 4; ++k) expected.push_back(fs::path(frame_file(out, k)).filename().string());
   std::sort(expected.begin(), expected.end());
   CHECK(files_in(out) == expected);
@@ -314,7 +219,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
   const double z0 = 1, g = 9.81, dt = 1e-5;
   const int frames = 4;
   const std::string scene =
-      tmp.write("fall.toml", run_section(frames) + kMaterial + particle("[0, 0, 1]", 0.001));
+      write_in(tmp, "fall.toml", run_section(frames) + kMaterial + particle("[0, 0, 1]", 0.001));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -352,7 +257,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
   CHECK(column(last, 0, "R") == 0.001);
 
   // The last frame read back as a particles_file is frame 0 of a new run, bit for bit.
-  const std::string resumed = tmp.write(
+  const std::string resumed = write_in(tmp, 
       "resumed.toml", "[run]\nduration = 0.002\nframes = 1\ndt = 1e-5\n"
                       "domain = [[-0.1, -0.1, -0.05], [0.1, 0.1, 1.5]]\nparticles_file = \"out/particles000004.csv\"\n" +
                           kMaterial);
@@ -367,7 +272,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
 
 TEST_CASE("cli: --set run.frames changes the number of frames", "[cli]") {
   TempDir tmp;
-  const std::string scene = tmp.write("scene.toml", small_scene(4));
+  const std::string scene = write_in(tmp, "scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--set", "run.frames=3", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -401,7 +306,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
       "velocity = [0, 0, -1]\n"
       "rate = 100\n"
       "seed = 7\n";
-  const std::string scene = tmp.write(
+  const std::string scene = write_in(tmp, 
       "box.toml", run_section(3) + kMaterial + kFloor + wall_x_lo +
                       wall_x_hi + wall_y_lo + wall_y_hi + spawn);
 
@@ -418,7 +323,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
   CHECK(column(energy, 3, "contacts") > 0);
 
   REQUIRE(files_in(one) == files_in(two));
-  CHECK(files_in(one).size() == 5);
+  CHECK(files_in(one).size() == 6);  // 4 frames, energy.csv, restart.bin
   for (const std::string& name : files_in(one)) {
     INFO(name);
     CHECK(slurp(one / name) == slurp(two / name));
@@ -430,7 +335,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
 TEST_CASE("cli: --vtk writes a .vtp per frame and a .pvd listing them", "[cli]") {
   TempDir tmp;
   const int frames = 3;
-  const std::string scene = tmp.write("scene.toml", small_scene(frames));
+  const std::string scene = write_in(tmp, "scene.toml", small_scene(frames));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--vtk", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -468,10 +373,11 @@ TEST_CASE("cli: --vtk writes a .vtp per frame and a .pvd listing them", "[cli]")
 
 TEST_CASE("cli: a particle that leaves the domain is removed and counted", "[cli]") {
   TempDir tmp;
-  // No gravity; the second bead crosses x = 0.1 after about 50 of the 200 steps.
-  const std::string scene = tmp.write(
+  // No gravity; the second bead crosses x = 0.1 after about 50 of the 200 steps
+  // (at 20 m/s it moves 0.2 of its radius per step: fast, but no tunnelling risk).
+  const std::string scene = write_in(tmp, 
       "escape.toml", run_section(2, "[0, 0, 0]", "[[-0.1, -0.1, -0.1], [0.1, 0.1, 0.1]]") + kMaterial +
-                         particle("[0, 0, 0]", 0.001) + particle("[0.05, 0, 0]", 0.001, "[100, 0, 0]"));
+                         particle("[0, 0, 0]", 0.001) + particle("[0.09, 0, 0]", 0.001, "[20, 0, 0]"));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -515,8 +421,8 @@ void check_bad_case(const BadCase& c) {
   INFO("case: " << c.name);
   TempDir tmp;
   const std::string scene = tmp.path("scene.toml");
-  if (!c.scene.empty()) tmp.write("scene.toml", c.scene);
-  for (const auto& [name, content] : c.extra_files) tmp.write(name, content);
+  if (!c.scene.empty()) write_in(tmp, "scene.toml", c.scene);
+  for (const auto& [name, content] : c.extra_files) write_in(tmp, name, content);
   const fs::path out = tmp.dir / "out";
   // "--out DIR" right after the command, so that it cannot be taken as the
   // value of a flag that lacks one (`--threads` at the end).
@@ -618,8 +524,8 @@ TEST_CASE("cli: `scenes` lists the built-in scenes, `help` prints the usage", "[
 
 TEST_CASE("cli: an unwritable output directory fails with one line naming it", "[cli]") {
   TempDir tmp;
-  const std::string scene = tmp.write("scene.toml", small_scene(2));
-  tmp.write("file.txt", "a regular file\n");
+  const std::string scene = write_in(tmp, "scene.toml", small_scene(2));
+  write_in(tmp, "file.txt", "a regular file\n");
 
   for (const std::string& out : {std::string("/proc/forbidden/x"), tmp.path("file.txt") + "/sub"}) {
     INFO("--out " << out);
