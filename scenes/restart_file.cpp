@@ -12,7 +12,7 @@ namespace tinydem {
 
 namespace {
 
-constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '1'};
+constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '2'};
 
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -197,7 +197,7 @@ std::string encode_restart(const Simulation& sim, int frame, std::uint64_t finge
   for (const MeshGroup& g : s.mesh.groups) w.put(g);
   w.put(s.mesh_built);
   for (double d : {s.time, s.dt, s.skin, s.binned_r_max, s.max_speed, s.moved}) w.put(d);
-  for (std::int64_t k : {s.step_count, s.rebuilds, s.last_sort}) w.put(k);
+  for (std::int64_t k : {s.step_count, s.rebuilds, s.last_sort, s.tunnelling_steps}) w.put(k);
   w.put(s.removed);
   w.put(s.removed_nonfinite);
   w.put(s.next_id);
@@ -250,7 +250,7 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
   for (MeshGroup& g : s.mesh.groups) r.get(g);
   r.get(s.mesh_built);
   for (double* d : {&s.time, &s.dt, &s.skin, &s.binned_r_max, &s.max_speed, &s.moved}) r.get(*d);
-  for (std::int64_t* k : {&s.step_count, &s.rebuilds, &s.last_sort}) r.get(*k);
+  for (std::int64_t* k : {&s.step_count, &s.rebuilds, &s.last_sort, &s.tunnelling_steps}) r.get(*k);
   r.get(s.removed);
   r.get(s.removed_nonfinite);
   r.get(s.next_id);

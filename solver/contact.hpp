@@ -48,12 +48,18 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
 }
 
 // Coulomb limit on a trial friction force f with spring u, stiffness k and
-// dashpot c on velocity vel (step 4 of section 6).
+// dashpot c on velocity vel (step 4 of section 6): u = -(f + c vel)/k keeps
+// the force continuous between sticking and slipping. Where the dashpot
+// alone exceeds the limit (c |vel| > |f|), that u would turn the spring
+// against the force and store (c |vel| - |f|)^2 / 2k that no force put in (up
+// to a quarter of the kinetic energy when a rolling sphere touches down):
+// there the spring is left empty instead, and the dashpot carries the force.
 inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
   const double f2 = norm2(f);
   if (f2 > limit * limit) {
     f = (limit / std::sqrt(f2)) * f;
-    u = (-1.0 / k) * (f + c * vel);
+    const Vec3 spring_force = f + c * vel;  // = -k u
+    u = dot(spring_force, f) > 0 ? (-1.0 / k) * spring_force : Vec3{};
   }
 }
 
@@ -118,7 +124,8 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
       const double limit = law.mu_t * F_n_abs;
       if (std::fabs(F_t) > limit) {
         F_t = std::copysign(limit, F_t);
-        u_t = -(F_t + c_s * v_t) / k_s;
+        const double spring_force = F_t + c_s * v_t;  // the same rule as coulomb_limit
+        u_t = spring_force * F_t > 0 ? -spring_force / k_s : 0.0;
       }
       const Vec3 T_t = (g.R_eff * F_t) * n;
       out.T_i += T_t;

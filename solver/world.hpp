@@ -78,6 +78,9 @@ class World {
   std::size_t removed_nonfinite() const { return removed_nonfinite_; }  // of those, with NaN or infinite state
   std::int64_t rebuilds() const { return rebuilds_; }
   double max_speed() const { return max_speed_; }       // largest |v| after the last step
+  // Steps in which some particle moved more than half its radius: it may
+  // have passed through a thin wall (spec section 8). Zero in a sound run.
+  std::int64_t tunnelling_steps() const { return tunnelling_steps_; }
   std::size_t pair_count() const { return pairs_.size(); }
 
   // Exact save and restore: a World restored from state() continues bit for
@@ -132,7 +135,7 @@ class World {
   std::vector<std::uint8_t> escaped_;
   std::vector<std::uint32_t> pending_order_;  // compaction by remove_escaped: old row of each particle
   double time_ = 0;
-  std::int64_t step_count_ = 0, rebuilds_ = 0, last_sort_ = 0;
+  std::int64_t step_count_ = 0, rebuilds_ = 0, last_sort_ = 0, tunnelling_steps_ = 0;
   std::size_t removed_ = 0, removed_nonfinite_ = 0;
   double max_speed_ = 0;
   double moved_ = 0;  // largest particle displacement since the last build

@@ -23,6 +23,7 @@ WorldState World::state() const {
   s.step_count = step_count_;
   s.rebuilds = rebuilds_;
   s.last_sort = last_sort_;
+  s.tunnelling_steps = tunnelling_steps_;
   s.removed = removed_;
   s.removed_nonfinite = removed_nonfinite_;
   s.next_id = next_id_;
@@ -49,6 +50,7 @@ void World::restore(const WorldState& s) {
   step_count_ = s.step_count;
   rebuilds_ = s.rebuilds;
   last_sort_ = s.last_sort;
+  tunnelling_steps_ = s.tunnelling_steps;
   removed_ = s.removed;
   removed_nonfinite_ = s.removed_nonfinite;
   next_id_ = s.next_id;

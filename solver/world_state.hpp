@@ -20,7 +20,7 @@ struct WorldState {
   Mesh mesh;
   std::vector<Element> mesh_built;
   double time = 0, dt = 0, skin = 0, binned_r_max = 0, max_speed = 0, moved = 0;
-  std::int64_t step_count = 0, rebuilds = 0, last_sort = 0;
+  std::int64_t step_count = 0, rebuilds = 0, last_sort = 0, tunnelling_steps = 0;
   std::uint64_t removed = 0, removed_nonfinite = 0;
   std::uint32_t next_id = 0;
   bool need_rebuild = true, mesh_dirty = true;

@@ -135,8 +135,8 @@ void World::integrate() {
   const Vec3 gravity = cfg_.gravity;
   const Box domain = cfg_.domain;
   double moved2 = 0, speed2 = 0;
-  int escaped = 0;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped) if (n > kParallelMin)
+  int escaped = 0, fast = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     Vec3 F = p_.f[i];
     [[maybe_unused]] Vec3 T;
@@ -151,7 +151,9 @@ void World::integrate() {
     advance_translation<Fx>(p_.x[i], p_.v[i], F * p_.inv_m[i] + gravity, gamma_v, dt);
     if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], T * p_.inv_I[i], gamma_v, dt);
     moved2 = std::max(moved2, norm2(p_.x[i] - x_built_[i]));
-    speed2 = std::max(speed2, norm2(p_.v[i]));
+    const double v2 = norm2(p_.v[i]);
+    speed2 = std::max(speed2, v2);
+    fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
     if (!domain.contains(p_.x[i])) {  // NaN fails this too
       escaped_[i] = 1;
       ++escaped;
@@ -159,6 +161,7 @@ void World::integrate() {
   }
   moved_ = std::sqrt(moved2);
   max_speed_ = std::sqrt(speed2);
+  if (fast) ++tunnelling_steps_;
   if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
   if (escaped) remove_escaped();
 }

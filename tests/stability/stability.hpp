@@ -26,10 +26,24 @@
 #include <string>
 
 #include "solver/world.hpp"
+#include "tests/world_fixtures.hpp"
 
 namespace tinydem::stability {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Energy bound for the gravity-driven cases of the suite at the reference
+// step: 1e-2 of the energy scale (energy_scale(): kinetic + elastic + the
+// potential energy above the floor). Why: the only legitimate rise of the
+// total energy above its start is the integrator's error during contacts,
+// which semi-implicit Euler makes transient and first order in dt. Its size
+// at the reference step is measured in test_extreme_parameters.cpp on a
+// conservative bed (e_n = 1, no friction, 40 particles in a closed box):
+// 5.6e-3 of the scale, halving when dt halves (asserted there). A
+// dissipative bed loses energy from its first collision on, so 1e-2 (that
+// error with a margin of about 2) is what the integrator may add; more is
+// energy that the model makes.
+constexpr double kEnergyBound = 1e-2;
 
 // TINYDEM_LONG=1 (scripts/test.sh --long) turns on the full-length versions.
 inline bool long_runs() {
@@ -123,6 +137,7 @@ class Monitor {
           max_rise_step_ = step;
         }
         max_rise_over_min_ = std::max(max_rise_over_min_, E - running_min_);
+        max_abs_error_ = std::max(max_abs_error_, std::abs(E - E0_));
         running_min_ = std::min(running_min_, E);
         last_E_ = E;
       }
@@ -145,6 +160,7 @@ class Monitor {
   double scale() const { return scale_; }
   double max_rise() const { return max_rise_ / scale_; }                    // (max E - E0) / scale
   double max_rise_over_min() const { return max_rise_over_min_ / scale_; }  // (max E - running min E) / scale
+  double max_abs_error() const { return max_abs_error_ / scale_; }          // max |E - E0| / scale
   std::int64_t max_rise_step() const { return max_rise_step_; }
   double last_energy() const { return last_E_; }
   double worst_q() const { return worst_q_; }
@@ -161,7 +177,7 @@ class Monitor {
   double scale_;
   std::size_t n0_, removed0_;
   double E0_ = 0, running_min_ = 0, last_E_ = 0;
-  double max_rise_ = 0, max_rise_over_min_ = 0;
+  double max_rise_ = 0, max_rise_over_min_ = 0, max_abs_error_ = 0;
   std::int64_t max_rise_step_ = -1;
   double worst_q_ = 0, worst_outside_ = 0, max_overlap_ = 0, worst_speed_ = 0;
   std::int64_t nonfinite_step_ = -1, outside_step_ = -1, count_step_ = -1, samples_ = 0;
@@ -191,5 +207,12 @@ inline void check_invariants(const Monitor& m, double energy_tol, const char* la
 // The five walls of world_fixtures' open_box(lo, hi) bound x, y from both
 // sides and z from below only.
 inline Box open_box_container(const Vec3& lo, const Vec3& hi) { return {lo, {hi.x, hi.y, kInf}}; }
+
+// A closed box [lo, hi]: open_box plus a lid at z = hi.z, normals inwards.
+inline Mesh closed_box(const Vec3& lo, const Vec3& hi) {
+  Mesh mesh = test::open_box(lo, hi);
+  mesh.elements.push_back(test::rectangle({lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, lo.y, hi.z}));
+  return mesh;
+}
 
 }  // namespace tinydem::stability
