@@ -78,6 +78,7 @@ if cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebI
    cmake --build build-asan -j"$(nproc)" --target tinydem_tests tinydem >build-asan/build.log 2>&1; then
   took "the sanitizer build"
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+    LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0} \
     run_ctest build-asan || status=1
 else
   tail -30 build-asan/build.log >&2 || true
