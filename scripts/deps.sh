@@ -3,7 +3,7 @@
 # Sourced by demo.sh and test.sh; safe to run again.
 set -euo pipefail
 packages=(g++ cmake make catch2 libtomlplusplus-dev libcgal-dev libosmesa6-dev libglm-dev libstb-dev
-          gnuplot-nox
+          gnuplot-nox ffmpeg
           clang libclang-rt-14-dev libomp-dev)  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes, OpenMP for clang
 missing=()
 for p in "${packages[@]}"; do

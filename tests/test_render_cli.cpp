@@ -3,6 +3,7 @@
 // `render DIR` draws them again byte for byte, `compare` and `movie`; and
 // bad input of every kind: one line, exit code 2.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -154,6 +155,29 @@ TEST_CASE("render cli: movie says how to install ffmpeg when it is missing", "[r
   const Run r = run_tinydem({"movie", (tmp.dir / "frames").string()}, tmp.dir, {"PATH=" + tmp.path("empty")});
   check_one_line_error(r, 1, {"ffmpeg is not installed", "apt-get install ffmpeg"});
   CHECK_FALSE(fs::exists(tmp.dir / "frames" / "movie.mp4"));
+}
+
+TEST_CASE("render cli: movie assembles an MP4 with ffmpeg", "[render][cli]") {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    WARN("ffmpeg is not installed (scripts/deps.sh installs it): movie not checked");
+    return;
+  }
+  TempDir tmp;
+  fs::create_directories(tmp.dir / "frames");
+  tinydem::render::Image img;
+  img.width = 32;
+  img.height = 16;
+  for (int k = 0; k < 3; ++k) {
+    img.data.assign(32 * 16 * 3, static_cast<unsigned char>(60 * k));
+    tinydem::render::write_file_atomically((tmp.dir / "frames" / frame_name("frame", k, "png")).string(),
+                                           tinydem::render::encode_png(img));
+  }
+  const Run r = run_tinydem({"movie", (tmp.dir / "frames").string()}, tmp.dir);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  const std::string mp4 = slurp(tmp.dir / "frames" / "movie.mp4");
+  REQUIRE(mp4.size() > 100);
+  CHECK(mp4.substr(4, 4) == "ftyp");  // an ISO media file
 }
 
 TEST_CASE("render cli: bad input ends with one line and exit code 2", "[render][cli]") {
