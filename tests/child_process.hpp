@@ -36,6 +36,13 @@ struct TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   std::string path(const std::string& name) const { return (dir / name).string(); }
+  // Writes a file (and its folders) in the directory; returns its path.
+  std::string write(const std::string& name, const std::string& content) const {
+    const fs::path p = dir / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << content;
+    return p.string();
+  }
 };
 
 inline std::string slurp(const fs::path& path) {

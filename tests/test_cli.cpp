@@ -21,11 +21,6 @@ using namespace tinydem_test;
 
 namespace {
 
-// A file of the given content in the test's directory; its path.
-std::string write_in(const TempDir& tmp, const std::string& name, const std::string& content) {
-  write_text(tmp.dir / name, content);
-  return tmp.path(name);
-}
 
 const char* const kParticleHeader = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
 const char* const kEnergyHeader = "time,kinetic,rotational,potential,elastic,particles,contacts,max_overlap_ratio,removed";
@@ -197,7 +192,7 @@ void check_run_output(const fs::path& out, int frames, std::size_t particles, do
 
 TEST_CASE("cli: a run writes frames 0..frames and energy.csv", "[cli]") {
   TempDir tmp;
-  const std::string scene = write_in(tmp, "scene.toml", small_scene(4));
+  const std::string scene = tmp.write("scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -219,7 +214,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
   const double z0 = 1, g = 9.81, dt = 1e-5;
   const int frames = 4;
   const std::string scene =
-      write_in(tmp, "fall.toml", run_section(frames) + kMaterial + particle("[0, 0, 1]", 0.001));
+      tmp.write("fall.toml", run_section(frames) + kMaterial + particle("[0, 0, 1]", 0.001));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -257,7 +252,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
   CHECK(column(last, 0, "R") == 0.001);
 
   // The last frame read back as a particles_file is frame 0 of a new run, bit for bit.
-  const std::string resumed = write_in(tmp, 
+  const std::string resumed = tmp.write(
       "resumed.toml", "[run]\nduration = 0.002\nframes = 1\ndt = 1e-5\n"
                       "domain = [[-0.1, -0.1, -0.05], [0.1, 0.1, 1.5]]\nparticles_file = \"out/particles000004.csv\"\n" +
                           kMaterial);
@@ -272,7 +267,7 @@ TEST_CASE("cli: free fall matches semi-implicit Euler, and CSV values round-trip
 
 TEST_CASE("cli: --set run.frames changes the number of frames", "[cli]") {
   TempDir tmp;
-  const std::string scene = write_in(tmp, "scene.toml", small_scene(4));
+  const std::string scene = tmp.write("scene.toml", small_scene(4));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--set", "run.frames=3", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -306,7 +301,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
       "velocity = [0, 0, -1]\n"
       "rate = 100\n"
       "seed = 7\n";
-  const std::string scene = write_in(tmp, 
+  const std::string scene = tmp.write(
       "box.toml", run_section(3) + kMaterial + kFloor + wall_x_lo +
                       wall_x_hi + wall_y_lo + wall_y_hi + spawn);
 
@@ -335,7 +330,7 @@ TEST_CASE("cli: --threads 1 and --threads 2 write byte-identical files", "[cli]"
 TEST_CASE("cli: --vtk writes a .vtp per frame and a .pvd listing them", "[cli]") {
   TempDir tmp;
   const int frames = 3;
-  const std::string scene = write_in(tmp, "scene.toml", small_scene(frames));
+  const std::string scene = tmp.write("scene.toml", small_scene(frames));
   const fs::path out = tmp.dir / "out";
   const Run r = run_tinydem({"run", scene, "--out", out.string(), "--vtk", "--no-render"}, tmp.dir);
   INFO("stderr: " << r.err);
@@ -375,7 +370,7 @@ TEST_CASE("cli: a particle that leaves the domain is removed and counted", "[cli
   TempDir tmp;
   // No gravity; the second bead crosses x = 0.1 after about 50 of the 200 steps
   // (at 20 m/s it moves 0.2 of its radius per step: fast, but no tunnelling risk).
-  const std::string scene = write_in(tmp, 
+  const std::string scene = tmp.write(
       "escape.toml", run_section(2, "[0, 0, 0]", "[[-0.1, -0.1, -0.1], [0.1, 0.1, 0.1]]") + kMaterial +
                          particle("[0, 0, 0]", 0.001) + particle("[0.09, 0, 0]", 0.001, "[20, 0, 0]"));
   const fs::path out = tmp.dir / "out";
@@ -421,8 +416,8 @@ void check_bad_case(const BadCase& c) {
   INFO("case: " << c.name);
   TempDir tmp;
   const std::string scene = tmp.path("scene.toml");
-  if (!c.scene.empty()) write_in(tmp, "scene.toml", c.scene);
-  for (const auto& [name, content] : c.extra_files) write_in(tmp, name, content);
+  if (!c.scene.empty()) tmp.write("scene.toml", c.scene);
+  for (const auto& [name, content] : c.extra_files) tmp.write(name, content);
   const fs::path out = tmp.dir / "out";
   // "--out DIR" right after the command, so that it cannot be taken as the
   // value of a flag that lacks one (`--threads` at the end).
@@ -524,8 +519,8 @@ TEST_CASE("cli: `scenes` lists the built-in scenes, `help` prints the usage", "[
 
 TEST_CASE("cli: an unwritable output directory fails with one line naming it", "[cli]") {
   TempDir tmp;
-  const std::string scene = write_in(tmp, "scene.toml", small_scene(2));
-  write_in(tmp, "file.txt", "a regular file\n");
+  const std::string scene = tmp.write("scene.toml", small_scene(2));
+  tmp.write("file.txt", "a regular file\n");
 
   for (const std::string& out : {std::string("/proc/forbidden/x"), tmp.path("file.txt") + "/sub"}) {
     INFO("--out " << out);

@@ -5,17 +5,16 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "child_process.hpp"
 #include "scenes/input_error.hpp"
 #include "scenes/particle_table.hpp"
 #include "scenes/scene.hpp"
@@ -27,35 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory under the system's temporary directory, removed afterwards.
-struct TempDir {
-  fs::path dir;
-
-  TempDir() {
-    static unsigned counter = 0;
-    std::mt19937_64 rng(std::random_device{}() ^
-                        static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
-    dir = fs::temp_directory_path() /
-          ("tinydem_scene_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" +
-           std::to_string(rng() % 1000000007u));
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  std::string write(const std::string& name, const std::string& content) const {
-    const fs::path p = dir / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-};
+using tinydem_test::TempDir;
 
 // The message of the InputError that f throws (a test failure if it throws none).
 template <class F>
