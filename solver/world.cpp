@@ -36,10 +36,9 @@ bool World::is_free(const Vec3& x, double R) const {
   };
   std::size_t first_unbinned = 0;
   if (rebuilds_ > 0 && binned <= p_.size()) {
-    // Particles have moved at most max |x - x_built| since they were binned.
-    double moved2 = 0;
-    for (std::size_t j = 0; j < binned; ++j) moved2 = std::max(moved2, norm2(p_.x[j] - x_built_[j]));
-    const double reach = R + binned_r_max_ + std::sqrt(moved2);
+    // Binned particles have moved at most moved_ (the integrator's
+    // max |x - x_built|) since they were binned.
+    const double reach = R + binned_r_max_ + moved_;
     int lo[3], hi[3];
     grid_.coords(x - Vec3{reach, reach, reach}, lo[0], lo[1], lo[2]);
     grid_.coords(x + Vec3{reach, reach, reach}, hi[0], hi[1], hi[2]);
@@ -178,6 +177,7 @@ void World::rebuild(bool sort) {
   mesh_dirty_ = false;
 
   x_built_ = p_.x;
+  moved_ = 0;
   escaped_.assign(n, 0);
   build_blocks();
   need_rebuild_ = false;
