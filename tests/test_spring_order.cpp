@@ -11,11 +11,17 @@ using namespace tinydem;
 using namespace tinydem::test;
 
 namespace {
-Mesh floor_mesh() {
+// Soft beads (E = 1 MPa, rho = 1000) on a rigid floor under gravity, at the
+// benchmark's step of 1.5e-4 s, rotation, sliding and rolling on.
+World soft_world_on_floor(Material m) {
+  m.young = 1e6;
+  m.density = 1000;
+  WorldConfig c = test_config(m, 1.5e-4, kRotation | kSliding | kRolling | kMesh);
+  c.gravity = {0, 0, -9.81};
   Mesh mesh;
   mesh.groups.push_back({});
   mesh.elements.push_back(rectangle({-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}));
-  return mesh;
+  return World(c, mesh);
 }
 }  // namespace
 
@@ -26,11 +32,8 @@ TEST_CASE("a sticking contact with e_n = 1 keeps its energy: no growth from the 
   // integrator's error, for thousands of oscillations.
   Material m = test_material(1.0, 10.0);
   m.rolling_friction = 10.0;
-  m.young = 1e6;
-  m.density = 1000;
-  WorldConfig c = test_config(m, 1.5e-4, kRotation | kSliding | kRolling | kMesh);
-  c.gravity = {0, 0, -9.81};
-  World w(c, floor_mesh());
+  World w = soft_world_on_floor(m);
+  m = w.config().material;
   const double R = 0.005;
   const double mg = sphere_mass(m.density, R) * 9.81;
   const double delta0 = std::pow(mg / (4.0 / 3.0 * m.young / (1 - m.poisson * m.poisson) * std::sqrt(R)), 2.0 / 3.0);
@@ -49,12 +52,8 @@ TEST_CASE("a sticking contact with e_n = 1 keeps its energy: no growth from the 
 
 TEST_CASE("a sphere balanced on another comes to rest instead of rocking itself off", "[springs]") {
   Material m = test_material(0.5, 0.3);
-  m.young = 1e6;
-  m.density = 1000;
   m.rolling_friction = 0.3;
-  WorldConfig c = test_config(m, 1.5e-4, kRotation | kSliding | kRolling | kMesh);
-  c.gravity = {0, 0, -9.81};
-  World w(c, floor_mesh());
+  World w = soft_world_on_floor(m);
   const double R = 0.005;
   w.add_particle({0, 0, R}, R);
   w.add_particle({0, 0, 3 * R - 1e-5}, R, {}, {5, 0, 0});  // a spin to damp out

@@ -69,12 +69,17 @@ std::int64_t watch_steps() { return long_runs() ? 1000000 : 200000; }
 
 }  // namespace
 
-TEST_CASE("stability: a resting pile comes to rest and does not creep (e_n = 0.5)", "[stability]") {
-  const Rest r = settle_and_watch(0.5, watch_steps(), "resting pile, e_n = 0.5");
+static void check_rests(double e_n) {
+  const std::string label = "resting pile, e_n = " + std::to_string(e_n);
+  const Rest r = settle_and_watch(e_n, watch_steps(), label.c_str());
   INFO("after " << r.steps << " steps: kinetic / sum m g R = " << r.kinetic_ratio << ", worst creep "
                 << r.worst_creep << " R per " << kWindow << " steps");
   CHECK(r.kinetic_ratio < 1e-9);
   CHECK(r.worst_creep < 1e-6);
+}
+
+TEST_CASE("stability: a resting pile comes to rest and does not creep (e_n = 0.5)", "[stability]") {
+  check_rests(0.5);
 }
 
 // Light damping. With the tangential springs advanced after the force
@@ -83,9 +88,5 @@ TEST_CASE("stability: a resting pile comes to rest and does not creep (e_n = 0.5
 // still 1.2e-4 of sum m g R and particles moved up to 0.64 R per 1e5 steps.
 // With the springs advanced before the force it rests (8.9e-29, 3e-11 R).
 TEST_CASE("stability: a resting pile comes to rest and does not creep (e_n = 0.9)", "[stability]") {
-  const Rest r = settle_and_watch(0.9, watch_steps(), "resting pile, e_n = 0.9");
-  INFO("after " << r.steps << " steps: kinetic / sum m g R = " << r.kinetic_ratio << ", worst creep "
-                << r.worst_creep << " R per " << kWindow << " steps");
-  CHECK(r.kinetic_ratio < 1e-9);
-  CHECK(r.worst_creep < 1e-6);
+  check_rests(0.9);
 }
