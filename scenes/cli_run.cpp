@@ -1,4 +1,4 @@
-// `tinydem run SCENE --out DIR [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
+// `tinydem run SCENE --out DIR [--quick] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
 // `tinydem run SCENE --resume DIR [...]`: continue an interrupted run from its last complete frame.
 #include <omp.h>
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include "cli.hpp"
 #include "frame_writer.hpp"
 #include "input_error.hpp"
+#include "measure.hpp"
 #include "pictures.hpp"
 #include "restart_file.hpp"
 #include "simulation.hpp"
@@ -27,6 +28,7 @@ struct RunArgs {
   bool resume = false;              // --resume DIR: continue the run in DIR
   int threads = 0;
   bool vtk = false;
+  bool quick = false;               // --quick: the scene's [quick] overrides (a short run)
   bool render = true;               // DIR/frame%06d.png (pictures.hpp)
   std::array<int, 2> size{0, 0};    // --size; 0: the scene's render.size
   std::vector<std::string> overrides;
@@ -59,6 +61,7 @@ RunArgs parse(const Args& args) {
     else if (a == "--threads") r.threads = parse_count(a, value(), 1, 1024);
     else if (a == "--set") r.overrides.push_back(value());
     else if (a == "--vtk") r.vtk = true;
+    else if (a == "--quick") r.quick = true;
     else if (a == "--no-render") r.render = false;
     else if (a == "--size") r.size = parse_size(a, value());
     else if (!a.empty() && a[0] == '-') throw InputError("run: unknown option '" + a + "'");
@@ -132,7 +135,7 @@ void refuse_tunnelling_step(const Simulation& sim) {
 
 int cli_run(const Args& args) {
   const RunArgs a = parse(args);
-  const Scene scene = read_scene(resolve_scene(a.scene), a.overrides);
+  const Scene scene = read_scene(resolve_scene(a.scene), a.overrides, a.quick);
   if (scene.dt <= 0 && scene.particles.empty() && scene.spawns.empty())
     throw InputError(scene.file + ": run.dt: required when the scene has no particles and no [[spawn]]");
   if (a.threads > 0) omp_set_num_threads(a.threads);
@@ -144,7 +147,9 @@ int cli_run(const Args& args) {
   Simulation sim(scene);
   refuse_tunnelling_step(sim);
   print_header(sim, out);
-  const std::uint64_t fingerprint = scene_fingerprint(scene.file, a.overrides);
+  std::vector<std::string> settings = a.overrides;
+  if (a.quick) settings.insert(settings.begin(), "--quick");
+  const std::uint64_t fingerprint = scene_fingerprint(scene.file, settings);
   const std::string restart_path = out + "/restart.bin";
   int first = 0;
   if (a.resume) {
@@ -155,10 +160,12 @@ int cli_run(const Args& args) {
   std::signal(SIGTERM, on_interrupt);
 
   FrameWriter writer(out, a.vtk, a.resume);
+  Measurements measures(out, scene, a.resume);
   std::unique_ptr<RunPictures> pictures;  // rendered after each CSV frame, encoded on a worker thread
   if (a.render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
   if (a.resume) {
     writer.resume(first);
+    measures.resume(first);
     if (pictures) pictures->resume(sim);
   }
   // A frame's restart file is written once all its other files are: the
@@ -174,6 +181,7 @@ int cli_run(const Args& args) {
   auto write_frame = [&](int frame) {
     flush_restart();
     writer.write(frame, sim);
+    measures.sample(frame, sim);
     if (pictures) pictures->write(frame, sim);
     pending_restart = encode_restart(sim, frame, fingerprint);
   };
@@ -219,6 +227,9 @@ int cli_run(const Args& args) {
               static_cast<long long>(w.rebuilds()));
   std::printf("tinydem: frames in %s/particles%%06d.csv, energies in %s/energy.csv\n", out.c_str(), out.c_str());
   if (pictures) std::printf("tinydem: pictures in %s/frame%%06d.png\n", out.c_str());
+  for (const SummaryRow& r : measures.finish(sim))
+    std::printf("tinydem: %s %s = %.6g %s\n", r.measure.c_str(), r.quantity.c_str(), r.value, r.unit.c_str());
+  if (!measures.empty()) std::printf("tinydem: measures in %s/summary.csv\n", out.c_str());
   return 0;
 }
 

@@ -11,7 +11,7 @@ namespace {
 
 const char* const kUsage =
     "usage: tinydem <command> [options]\n"
-    "  run SCENE [--out DIR] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]\n"
+    "  run SCENE [--out DIR] [--quick] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]\n"
     "      SCENE is a scene file or a built-in scene name; DIR defaults to out/<scene name>;\n"
     "      pictures DIR/frame%06d.png unless --no-render (see docs/rendering.md)\n"
     "  render DIR [--out DIR2] [--size WxH] [--set camera.key=value|render.key=value ...]\n"

@@ -281,6 +281,7 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
     if (!sp.restore(placed, state)) r.fail("has a broken spawner state");
   }
   sim.world().restore(s);
+  sim.sync_events();
   return frame;
 }
 

@@ -14,6 +14,7 @@ namespace tinydem {
 
 // Random polydisperse insertion without overlap, like pouring.
 struct SpawnSpec {
+  std::string name;              // its `name` key, or "spawn<k>"; events refer to it
   Box box;
   int count = 0;
   double r_min = 0, r_max = 0;   // radii uniform in [r_min, r_max]
@@ -42,6 +43,36 @@ struct RenderKeys {
   double mesh_opacity = 0.3;
 };
 
+// [[event]]: something that happens at a time of the run, between steps.
+enum class EventAction { Remove, Add, Move, Stop, StartSpawn, StopSpawn, Camera };
+
+struct EventSpec {
+  double time = 0;                 // s; fires before the first step that starts at or after it
+  EventAction action = EventAction::Remove;
+  int group = -1;                  // remove, add, move, stop: index into Scene::group_names
+  int spawn = -1;                  // start_spawn, stop_spawn: index into Scene::spawns
+  Vec3 velocity, angular_velocity; // move: of the group's centre, and about it (rad/s)
+  std::optional<Vec3> centre;      // move: a new centre to turn about
+  double duration = 0;             // move: the group stops after this long; 0 = until a stop event
+  CameraKeys camera;               // camera: the keys that apply from this time
+  double transition = 0;           // camera: seconds of blending from the camera before
+};
+
+// [[measure]]: a quantity sampled at every frame into DIR/<name>.csv, with its
+// summary in DIR/summary.csv (scenes/measure*.cpp, docs/scene-format.md).
+enum class MeasureType { Flow, Repose, Rolling };
+
+struct MeasureSpec {
+  std::string name;
+  MeasureType type = MeasureType::Flow;
+  double below = 0;          // flow: particles whose centre is lower than this z have passed
+  Vec3 axis;                 // repose: the heap's vertical axis passes through (axis.x, axis.y)
+  double base = 0;           // repose: z of the surface the heap stands on
+  std::optional<Box> region; // rolling: only samples inside it count for the spin ratio
+  double finish = 0;         // rolling: a marble has arrived when its centre is lower than this z
+  double min_speed = 0.05;   // rolling: slower samples do not count for the spin ratio, m/s
+};
+
 // The largest side --size and render.size accept, and the smallest.
 constexpr int kImageSideMin = 16, kImageSideMax = 8192;
 
@@ -65,15 +96,22 @@ struct Scene {
   std::vector<SpawnSpec> spawns;
   Mesh mesh;                // all [[mesh]] entries; one group per entry
   std::vector<std::string> group_names;  // per mesh group: its `group` key, or "mesh<k>"
+  std::vector<std::vector<std::string>> group_accepts;  // per mesh group: mesh-check problems its `accept` key allows
+
+  std::vector<EventSpec> events;     // [[event]] in time order
+  std::vector<MeasureSpec> measures; // [[measure]]
+  bool quick = false;                // read with the scene's [quick] overrides (tinydem run --quick)
 
   CameraKeys camera;        // [camera]
   RenderKeys render;        // [render]
 };
 
 // Reads and validates a scene file. overrides are "section.key=value" strings
-// (the command line's --set) applied before validation; value is TOML.
+// (the command line's --set; "spawn[0].count=300" for an entry of an array of
+// tables) applied before validation; value is TOML. quick applies the
+// scene's [quick] overrides first (a shortened run for tests and CI).
 // Throws InputError with a one-line message naming the file and the line or key.
-Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {}, bool quick = false);
 
 // Reads a file of only [camera] and [render] tables (the render.toml a run
 // leaves in its output directory); a path that does not exist reads as an

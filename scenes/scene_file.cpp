@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "scene.hpp"
-#include "toml_reader.hpp"
+#include "scene_sections.hpp"
 
 namespace tinydem {
 
@@ -31,10 +31,14 @@ using namespace scene_toml;
 
 // --- overrides ---
 
-// "section.key=value": value is TOML; the new node keeps "--set <text>" as its
-// source path, so that validation errors about it point at the override.
-void apply_override(const Reader& r, toml::table& root, const std::string& text) {
-  const std::string origin = "--set " + one_line(text);  // messages are one line
+const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render", "quick"};
+const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure"};
+
+// "section.key=value" or "array[k].key=value": value is TOML; the new node
+// keeps "<origin> <text>" as its source path (origin "--set" or "quick.set"),
+// so that validation errors about it point at the override.
+void apply_override(const Reader& r, toml::table& root, const std::string& text, const std::string& via = "--set") {
+  const std::string origin = via + " " + one_line(text);  // messages are one line
   auto bad = [&](const std::string& what) { throw InputError(r.file() + ": " + origin + ": " + what); };
 
   const auto eq = text.find('=');
@@ -42,13 +46,26 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
   const std::string lhs = trim(text.substr(0, eq));
   const auto dot = lhs.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == lhs.size()) bad("expected section.key=value");
-  const std::string section = lhs.substr(0, dot), key = trim(lhs.substr(dot + 1));
+  std::string section = lhs.substr(0, dot);
+  const std::string key = trim(lhs.substr(dot + 1));
 
-  if (section == "particle" || section == "spawn" || section == "mesh")
-    bad("[[" + section + "]] is an array of tables; --set changes only [run], [material], [wall_material], [camera] and [render]");
-  if (section != "run" && section != "material" && section != "wall_material" && section != "camera" &&
-      section != "render")
-    bad("unknown section '" + section + "'; allowed: run, material, wall_material, camera, render");
+  // "spawn[2]": an entry of an array of tables.
+  long index = -1;
+  if (const auto open = section.find('['); open != std::string::npos) {
+    char* end = nullptr;
+    const std::string digits = section.substr(open + 1);
+    index = std::strtol(digits.c_str(), &end, 10);
+    if (digits.empty() || !std::isdigit(static_cast<unsigned char>(digits[0])) || std::string(end) != "]")
+      bad("expected array[index].key=value");
+    section = section.substr(0, open);
+  }
+  const bool array = is_one_of(section, kArraySections);
+  if (array && index < 0)
+    bad("[[" + section + "]] is an array of tables; name an entry: " + section + "[0]." + key + "=...");
+  if (!array && index >= 0) bad("[" + section + "] is a table, not an array of tables");
+  if (!array && !is_one_of(section, kTableSections))
+    bad("unknown section '" + section + "'; allowed: " + join(kTableSections) + ", or " + join(kArraySections) +
+        " with an index");
 
   toml::table parsed;
   try {
@@ -58,18 +75,42 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
   }
   if (parsed.size() != 1 || !parsed.contains("v")) bad("expected a single TOML value after '='");
 
-  toml::node* target = root.get(section);
-  if (!target) target = &root.insert(section, toml::table{}).first->second;
-  toml::table* table = target->as_table();
+  toml::table* table = nullptr;
+  if (array) {
+    toml::array* a = root.get(section) ? root.get(section)->as_array() : nullptr;
+    const std::size_t count = a ? a->size() : 0;
+    if (static_cast<std::size_t>(index) >= count)
+      bad("the scene has " + std::to_string(count) + " [[" + section + "]] entries, no " + section + "[" +
+          std::to_string(index) + "]");
+    table = a->get(static_cast<std::size_t>(index))->as_table();
+  } else {
+    toml::node* target = root.get(section);
+    if (!target) target = &root.insert(section, toml::table{}).first->second;
+    table = target->as_table();
+  }
   if (!table) bad("'" + section + "' in the scene file is not a table");
   // Move (not copy) the node: toml++ keeps the source region only on moves.
   parsed.get("v")->visit([&](auto&& node) { table->insert_or_assign(key, std::move(node)); });
 }
 
+// [quick]: set = ["section.key=value", ...], applied by tinydem run --quick.
+void apply_quick(const Reader& r, toml::table& root) {
+  const toml::node* q = root.get("quick");
+  if (!q) throw InputError(r.file() + ": --quick: the scene has no [quick] table of overrides");
+  const toml::table* t = q->as_table();
+  if (!t) r.fail(q, "quick", "expected a table [quick]");
+  const Section s{*t, "quick"};
+  r.check_keys(s, {"set"});
+  const toml::node* set = r.find(s, "set", true);
+  const toml::array* a = set->as_array();
+  if (!a) r.fail(set, "quick.set", "expected an array of \"section.key=value\" strings");
+  std::vector<std::string> texts;
+  for (std::size_t i = 0; i < a->size(); ++i) texts.push_back(r.string(*a->get(i), "quick.set[" + std::to_string(i) + "]"));
+  for (const std::string& text : texts) apply_override(r, root, text, "quick.set");
+}
+
 // --- sections ---
 
-const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render"};
-const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh"};
 
 
 void check_sections(const Reader& r, const toml::table& root) {
@@ -79,8 +120,8 @@ void check_sections(const Reader& r, const toml::table& root) {
       if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
     } else if (!is_one_of(key, kArraySections)) {
       r.fail(&v, key,
-             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [[particle]], "
-             "[[spawn]], [[mesh]]");
+             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [quick], "
+             "[[particle]], [[spawn]], [[mesh]], [[event]], [[measure]]");
     }
   }
 }
@@ -193,8 +234,13 @@ void read_particles_file(const Reader& r, const toml::node& n, Scene& scene) {
 }
 
 SpawnSpec read_spawn(const Reader& r, const Section& s) {
-  r.check_keys(s, {"box", "count", "radius", "velocity", "rate", "seed"});
+  r.check_keys(s, {"name", "box", "count", "radius", "velocity", "rate", "seed"});
   SpawnSpec sp;
+  sp.name = "spawn" + s.name.substr(s.name.find('[') + 1, s.name.find(']') - s.name.find('[') - 1);
+  if (const toml::node* n = r.find(s, "name", false)) {
+    sp.name = r.string(*n, s.name + ".name");
+    if (sp.name.empty()) r.fail(n, s.name + ".name", "expected a non-empty name");
+  }
   sp.box = r.box(s, "box");
   sp.count = static_cast<int>(r.integer(s, "count", 1));
   const toml::node* rad = r.find(s, "radius", true);
@@ -330,26 +376,6 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
 
 
 
-CameraKeys read_camera(const Reader& r, const Section& s) {
-  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
-  CameraKeys c;
-  if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
-  if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
-  if (const toml::node* n = r.find(s, "up", false)) {
-    c.up = r.vec3(s, "up");
-    if (!(norm(*c.up) > 0)) r.fail(n, "camera.up", "expected a nonzero vector");
-  }
-  c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
-  c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
-  if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
-  if (c.position && c.target) {
-    const toml::node* n = r.find(s, "position", false);
-    if (*c.position == *c.target) r.fail(n, "camera.position", "must differ from camera.target");
-    if (c.up && norm(cross(*c.position - *c.target, *c.up)) == 0)
-      r.fail(n, "camera.position", "the line of sight is parallel to camera.up");
-  }
-  return c;
-}
 
 RenderKeys read_render(const Reader& r, const Section& s) {
   r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity"});
@@ -383,6 +409,29 @@ RenderKeys read_render(const Reader& r, const Section& s) {
 
 }  // namespace
 
+namespace scene_toml {
+CameraKeys read_camera(const Reader& r, const Section& s) {
+  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
+  CameraKeys c;
+  if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
+  if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
+  if (const toml::node* n = r.find(s, "up", false)) {
+    c.up = r.vec3(s, "up");
+    if (!(norm(*c.up) > 0)) r.fail(n, s.name + ".up", "expected a nonzero vector");
+  }
+  c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
+  c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
+  if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
+  if (c.position && c.target) {
+    const toml::node* n = r.find(s, "position", false);
+    if (*c.position == *c.target) r.fail(n, s.name + ".position", "must differ from camera.target");
+    if (c.up && norm(cross(*c.position - *c.target, *c.up)) == 0)
+      r.fail(n, s.name + ".position", "the line of sight is parallel to camera.up");
+  }
+  return c;
+}
+}  // namespace scene_toml
+
 PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides) {
   const Reader r(path);
   std::error_code ec;
@@ -400,15 +449,17 @@ PictureKeys read_picture_keys(const std::string& path, const std::vector<std::st
   return keys;
 }
 
-Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides, bool quick) {
   const Reader r(path);
   toml::table root = r.parse();
+  if (quick) apply_quick(r, root);
   for (const std::string& o : overrides) apply_override(r, root, o);
   check_sections(r, root);
 
   Scene scene;
   scene.file = path;
   scene.name = fs::path(path).stem().string();
+  scene.quick = quick;
 
   const toml::node* particles_file = read_run(r, *table_section(r, root, "run", true), scene);
   scene.material = read_material(r, *table_section(r, root, "material", true));
@@ -416,10 +467,17 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
 
   for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s));
   if (particles_file) read_particles_file(r, *particles_file, scene);
-  for (const Section& s : entries(r, root, "spawn")) scene.spawns.push_back(read_spawn(r, s));
+  for (const Section& s : entries(r, root, "spawn")) {
+    scene.spawns.push_back(read_spawn(r, s));
+    for (std::size_t k = 0; k + 1 < scene.spawns.size(); ++k)
+      if (scene.spawns[k].name == scene.spawns.back().name)
+        r.fail(s.table.get("name"), s.name + ".name", "duplicate spawn name '" + scene.spawns[k].name + "'");
+  }
   for (const Section& s : entries(r, root, "mesh")) read_mesh_entry(r, s, scene);
   if (auto s = table_section(r, root, "camera", false)) scene.camera = read_camera(r, *s);
   if (auto s = table_section(r, root, "render", false)) scene.render = read_render(r, *s);
+  read_events(r, root, scene);
+  read_measures(r, root, scene);
 
   if (!scene.mesh.elements.empty()) scene.effects |= kMesh;
   if (scene.material.viscosity == 0) scene.effects &= ~kDrag;  // drag with eta = 0 would cost and do nothing

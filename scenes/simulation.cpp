@@ -27,6 +27,7 @@ bool Spawner::restore(int placed, const std::string& state) {
 double Spawner::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
 
 void Spawner::attempt(World& world) {
+  if (!active_) return;
   for (int k = 0; k < spec_.rate && !done(); ++k) {
     const double R = spec_.r_min + (spec_.r_max - spec_.r_min) * uniform();
     Vec3 x;
@@ -111,8 +112,12 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   world_ = std::make_unique<World>(c, scene_.mesh);
   for (const ParticleRow& p : scene_.particles) world_->add_particle(p.x, p.R, p.v, p.w, p.q);
   for (const SpawnSpec& sp : scene_.spawns) spawners_.emplace_back(sp);
-  world_->prepare();
+  initially_active_.assign(spawners_.size(), true);
   total_steps_ = estimates_.dt > 0 ? std::max<std::int64_t>(1, std::llround(scene_.duration / estimates_.dt)) : 0;
+  if (estimates_.dt > 0) build_schedule();
+  for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
+  fire_due_events();
+  world_->prepare();
   if (total_steps_ > 0 && total_steps_ < scene_.frames)
     estimates_.warnings.push_back("run.frames = " + std::to_string(scene_.frames) + " is more than the " +
                                   std::to_string(total_steps_) + " steps of the run: frames will repeat");
@@ -122,12 +127,85 @@ std::int64_t Simulation::frame_step(int k) const {
   return static_cast<std::int64_t>((static_cast<__int128>(total_steps_) * k) / scene_.frames);
 }
 
+std::int64_t Simulation::event_step(double t) const {
+  const double steps = t / estimates_.dt;
+  const double nearest = std::round(steps);
+  // A time meant as a whole number of steps fires on that step despite round-off.
+  const std::int64_t n = std::abs(steps - nearest) < 1e-6 ? std::llround(nearest) : std::llround(std::ceil(steps));
+  return std::clamp<std::int64_t>(n, 0, total_steps_);
+}
+
+void Simulation::build_schedule() {
+  for (const EventSpec& e : scene_.events) {
+    ScheduledEvent s{event_step(e.time), e};
+    if (e.action == EventAction::Move && e.duration > 0) {
+      // Scale to the whole number of steps the move lasts, so that it covers
+      // exactly the distance and angle asked for.
+      const std::int64_t steps = std::max<std::int64_t>(1, std::llround(e.duration / estimates_.dt));
+      const double scale = e.duration / (double(steps) * estimates_.dt);
+      s.event.velocity = scale * e.velocity;
+      s.event.angular_velocity = scale * e.angular_velocity;
+      ScheduledEvent stop{s.step + steps, e};
+      stop.event.action = EventAction::Stop;
+      schedule_.push_back(s);
+      schedule_.push_back(stop);
+    } else {
+      schedule_.push_back(s);
+    }
+  }
+  std::stable_sort(schedule_.begin(), schedule_.end(),
+                   [](const ScheduledEvent& a, const ScheduledEvent& b) { return a.step < b.step; });
+  // A spawn whose first event starts it waits for that event.
+  for (std::size_t k = 0; k < spawners_.size(); ++k)
+    for (const ScheduledEvent& s : schedule_)
+      if (s.event.spawn == int(k) &&
+          (s.event.action == EventAction::StartSpawn || s.event.action == EventAction::StopSpawn)) {
+        initially_active_[k] = s.event.action != EventAction::StartSpawn;
+        break;
+      }
+}
+
+void Simulation::sync_events() {
+  const std::int64_t now = world_->step_count();
+  for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
+  next_event_ = 0;
+  // The restored world holds what the events did to the mesh; only the
+  // spawners' flags are not part of it.
+  for (; next_event_ < schedule_.size() && schedule_[next_event_].step <= now; ++next_event_) {
+    const EventSpec& e = schedule_[next_event_].event;
+    if (e.action == EventAction::StartSpawn || e.action == EventAction::StopSpawn)
+      spawners_[e.spawn].set_active(e.action == EventAction::StartSpawn);
+  }
+}
+
+void Simulation::fire(const EventSpec& e) {
+  switch (e.action) {
+    case EventAction::Remove: world_->set_group_active(e.group, false); break;
+    case EventAction::Add: world_->set_group_active(e.group, true); break;
+    case EventAction::Move:
+      if (e.centre) world_->set_group_centre(e.group, *e.centre);
+      world_->set_group_motion(e.group, e.velocity, e.angular_velocity);
+      break;
+    case EventAction::Stop: world_->set_group_motion(e.group, {}, {}); break;
+    case EventAction::StartSpawn: spawners_[e.spawn].set_active(true); break;
+    case EventAction::StopSpawn: spawners_[e.spawn].set_active(false); break;
+    case EventAction::Camera: break;  // the pictures follow the scene's camera events by time
+  }
+}
+
+void Simulation::fire_due_events() {
+  while (next_event_ < schedule_.size() && schedule_[next_event_].step <= world_->step_count())
+    fire(schedule_[next_event_++].event);
+}
+
 void Simulation::advance_to(std::int64_t step) {
   while (world_->step_count() < step) {
+    fire_due_events();
     for (Spawner& s : spawners_)
       if (!s.done()) s.attempt(*world_);
     world_->step();
   }
+  fire_due_events();
 }
 
 ParticleTable Simulation::table() const {

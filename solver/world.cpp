@@ -67,6 +67,8 @@ void World::set_group_motion(int group, const Vec3& velocity, const Vec3& angula
   g.angular_velocity = angular_velocity;
 }
 
+void World::set_group_centre(int group, const Vec3& centre) { mesh_.groups.at(group).centre = centre; }
+
 void World::set_group_active(int group, bool active) {
   mesh_.groups.at(group).active = active;
   mesh_dirty_ = need_rebuild_ = true;

@@ -64,6 +64,7 @@ class World {
   // Events: between steps only.
   void set_group_motion(int group, const Vec3& velocity, const Vec3& angular_velocity);
   void set_group_active(int group, bool active);
+  void set_group_centre(int group, const Vec3& centre);  // the point the group turns about
 
   const Particles& particles() const { return p_; }
   const Mesh& mesh() const { return mesh_; }
