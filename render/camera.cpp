@@ -54,21 +54,52 @@ glm::dvec3 eye_at_start(const CameraSpec& c, double aspect) {
 glm::dvec3 box_centre(const Box& b) { return 0.5 * (g(b.lo) + g(b.hi)); }
 double box_radius(const Box& b) { return 0.5 * glm::length(g(b.hi) - g(b.lo)); }
 
-View camera_view(const CameraSpec& c, double aspect, double time) {
-  View v;
-  v.up = glm::normalize(g(c.up));
-  v.target = g(c.target);
-  const double angle = c.orbit_deg_per_s * time * kPi / 180;
-  const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, v.up);
-  v.eye = v.target + glm::dvec3(turn * glm::dvec4(eye_at_start(c, aspect) - v.target, 0.0));
-  v.view = glm::lookAt(v.eye, v.target, v.up);
+namespace {
 
+// The matrices of a view from eye to target.
+View make_view(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up, double fov_deg,
+               const Box& frame, double aspect) {
+  View v;
+  v.eye = eye;
+  v.target = target;
+  v.up = up;
+  v.view = glm::lookAt(v.eye, v.target, v.up);
   // Near and far planes around the frame's bounding sphere, with room for
   // particles outside it; the ratio stays below 500 for the depth buffer.
-  const double d = glm::length(v.eye - box_centre(c.frame)), r = box_radius(c.frame);
+  const double d = glm::length(v.eye - box_centre(frame)), r = box_radius(frame);
   const double far = d + 2 * r, near = std::max(d - 2 * r, far / 500);
-  v.proj = glm::perspective(c.fov_deg * kPi / 180, aspect, near, far);
+  v.proj = glm::perspective(fov_deg * kPi / 180, aspect, near, far);
   return v;
+}
+
+}  // namespace
+
+View camera_view(const CameraSpec& c, double aspect, double time) {
+  const glm::dvec3 up = glm::normalize(g(c.up)), target = g(c.target);
+  const double angle = c.orbit_deg_per_s * time * kPi / 180;
+  const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, up);
+  const glm::dvec3 eye = target + glm::dvec3(turn * glm::dvec4(eye_at_start(c, aspect) - target, 0.0));
+  return make_view(eye, target, up, c.fov_deg, c.frame, aspect);
+}
+
+View camera_view(const RenderSettings& s, double time) {
+  const double aspect = double(s.width) / s.height;
+  // The camera at t, and the one before it: cue k starts at cues[k].time.
+  auto camera = [&](int k, double t) {
+    return k < 0 ? camera_view(s.camera, aspect, t) : camera_view(s.cues[k].camera, aspect, t - s.cues[k].time);
+  };
+  int k = -1;
+  while (k + 1 < int(s.cues.size()) && s.cues[k + 1].time <= time) ++k;
+  if (k < 0 || !(time < s.cues[k].time + s.cues[k].transition)) return camera(k, time);
+  // Blend eye, target, up and field of view smoothly from the view before.
+  const View a = camera(k - 1, time), b = camera(k, time);
+  const double u = (time - s.cues[k].time) / s.cues[k].transition, w = u * u * (3 - 2 * u);
+  const CameraSpec& ca = k > 0 ? s.cues[k - 1].camera : s.camera;
+  const CameraSpec& cb = s.cues[k].camera;
+  glm::dvec3 up = glm::mix(a.up, b.up, w);
+  if (glm::length(up) < 1e-9) up = b.up;
+  return make_view(glm::mix(a.eye, b.eye, w), glm::mix(a.target, b.target, w), glm::normalize(up),
+                   (1 - w) * ca.fov_deg + w * cb.fov_deg, w < 0.5 ? ca.frame : cb.frame, aspect);
 }
 
 glm::dvec3 light_direction(const CameraSpec& c, double aspect) {

@@ -16,6 +16,10 @@ struct View {
 // The camera at simulated time t for a picture of the given aspect (w / h).
 View camera_view(const CameraSpec& camera, double aspect, double time);
 
+// The camera at time t when the camera changes at cues (settings.cues):
+// the last cue at or before t, blended in over its transition.
+View camera_view(const RenderSettings& s, double time);
+
 // Unit vector towards the light, in the world; the same at every time.
 glm::dvec3 light_direction(const CameraSpec& camera, double aspect);
 

@@ -35,6 +35,14 @@ void validate(const RenderSettings& s) {
     fail("frame box must have lo <= hi");
   if (!c.automatic && norm(cross(c.position - c.target, c.up)) == 0)
     fail("camera position must differ from the target, off the up axis through it");
+  for (std::size_t k = 0; k < s.cues.size(); ++k) {
+    const CameraSpec& q = s.cues[k].camera;
+    if (k > 0 && s.cues[k].time < s.cues[k - 1].time) fail("camera cues must be in time order");
+    if (!(q.fov_deg > 0 && q.fov_deg < 180) || !(norm(q.up) > 0) || !(s.cues[k].transition >= 0))
+      fail("camera cue " + std::to_string(k) + ": fov in (0, 180), nonzero up, transition >= 0");
+    if (!q.automatic && norm(cross(q.position - q.target, q.up)) == 0)
+      fail("camera cue " + std::to_string(k) + ": position must differ from the target, off the up axis");
+  }
   if (!(s.mesh_opacity >= 0 && s.mesh_opacity <= 1)) fail("mesh_opacity must be in [0, 1]");
 }
 
@@ -80,7 +88,7 @@ Renderer::~Renderer() = default;
 const RenderSettings& Renderer::settings() const { return impl_->s; }
 
 View Renderer::view(double time) const {
-  return camera_view(impl_->s.camera, double(impl_->s.width) / impl_->s.height, time);
+  return camera_view(impl_->s, time);
 }
 
 std::string Renderer::gl_version() const { return impl_->gl.version(); }
@@ -93,7 +101,7 @@ Image Renderer::render(const FrameInput& frame) {
 
   // Everything is drawn relative to the camera target, in double until then.
   const double aspect = double(s.width) / s.height;
-  const View v = camera_view(s.camera, aspect, frame.time);
+  const View v = camera_view(s, frame.time);
   const glm::dvec3 origin = v.target;
   const glm::dmat4 from_origin = glm::translate(glm::dmat4(1.0), origin);
   const glm::dmat4 view = v.view * from_origin;
@@ -134,7 +142,7 @@ Image Renderer::render(const FrameInput& frame) {
   e.view = f(view);
   e.proj = f(v.proj);
   e.size = glm::vec2(s.width, s.height);
-  const double tan_half = std::tan(0.5 * s.camera.fov_deg * kPi / 180);
+  const double tan_half = 1.0 / v.proj[1][1];  // of the view's field of view (cues may change it)
   e.ray_scale = glm::vec2(static_cast<float>(tan_half * aspect), static_cast<float>(tan_half));
   e.eye_to_world = glm::mat3(glm::transpose(glm::dmat3(view)));
   e.light = f(glm::dmat3(view) * light);

@@ -3,6 +3,7 @@
 // and [render] tables); fixed for a whole run, so frames are comparable.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "../solver/vec3.hpp"
 
@@ -24,10 +25,19 @@ struct CameraSpec {
   Box frame{{-1, -1, -1}, {1, 1, 1}};  // what automatic framing fits and the shadow map covers
 };
 
+// A change of camera at a simulated time (a scene's camera event): from then
+// on the view is `camera`'s, its orbit counted from `time`, blended from the
+// view before over `transition` seconds.
+struct CameraCue {
+  double time = 0, transition = 0;
+  CameraSpec camera;
+};
+
 struct RenderSettings {
   int width = 1280, height = 720;
   bool antialias = true;     // 4 samples per pixel: multisampled mesh, supersampled sphere edges
-  CameraSpec camera;
+  CameraSpec camera;          // the camera until the first cue; its light and shadow frame hold throughout
+  std::vector<CameraCue> cues;  // in time order
   ColorBy color_by = ColorBy::Id;
   double range_lo = 0, range_hi = 1;  // of the mapped radius (m) or speed (m/s)
   Pattern pattern = Pattern::Checker;

@@ -161,23 +161,34 @@ PictureDefaults data_defaults(const std::vector<const ParticleTable*>& frames, c
   return d;
 }
 
-render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDefaults& d, std::array<int, 2> size,
-                                        const std::string& where) {
-  const CameraKeys& c = keys.camera;
-  const RenderKeys& k = keys.render;
-  render::RenderSettings s;
-  s.camera.frame = c.frame ? *c.frame : d.frame;
-  s.camera.target = c.target ? *c.target : 0.5 * (s.camera.frame.lo + s.camera.frame.hi);
+namespace {
+
+render::CameraSpec camera_spec(const CameraKeys& c, const PictureDefaults& d, const std::string& where) {
+  render::CameraSpec s;
+  s.frame = c.frame ? *c.frame : d.frame;
+  s.target = c.target ? *c.target : 0.5 * (s.frame.lo + s.frame.hi);
   const Vec3 up = c.up ? *c.up : d.up;
-  s.camera.up = (1.0 / norm(up)) * up;
-  s.camera.automatic = !c.position;
+  s.up = (1.0 / norm(up)) * up;
+  s.automatic = !c.position;
   if (c.position) {
-    s.camera.position = *c.position;
-    if (norm(cross(s.camera.position - s.camera.target, s.camera.up)) == 0)
+    s.position = *c.position;
+    if (norm(cross(s.position - s.target, s.up)) == 0)
       throw InputError(where + ": camera.position: the line of sight to the target is parallel to camera.up (or zero)");
   }
-  s.camera.fov_deg = c.fov;
-  s.camera.orbit_deg_per_s = c.orbit;
+  s.fov_deg = c.fov;
+  s.orbit_deg_per_s = c.orbit;
+  return s;
+}
+
+}  // namespace
+
+render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDefaults& d, std::array<int, 2> size,
+                                        const std::string& where) {
+  const RenderKeys& k = keys.render;
+  render::RenderSettings s;
+  s.camera = camera_spec(keys.camera, d, where);
+  for (const EventSpec& e : keys.camera_events)
+    s.cues.push_back({e.time, e.transition, camera_spec(e.camera, d, where)});
 
   const std::array<int, 2> wh = size[0] > 0 ? size : (k.size ? *k.size : std::array<int, 2>{1280, 720});
   s.width = wh[0];
@@ -228,6 +239,15 @@ void write_picture_keys(const std::string& path, const render::RenderSettings& s
     put(f, "shadows = %s\n", s.shadows ? "true" : "false");
     put(f, "title = %s\n", toml_string(s.title).c_str());
     put(f, "mesh_opacity = %s\n", number(s.mesh_opacity).c_str());
+    for (const render::CameraCue& q : s.cues) {
+      const render::CameraSpec& c = q.camera;
+      put(f, "\n[[event]]\ntime = %s\naction = \"camera\"\ntransition = %s\n", number(q.time).c_str(),
+          number(q.transition).c_str());
+      put(f, "camera = { %starget = %s, up = %s, fov = %s, orbit = %s, frame = [%s, %s] }\n",
+          c.automatic ? "" : ("position = " + vec(c.position) + ", ").c_str(), vec(c.target).c_str(),
+          vec(c.up).c_str(), number(c.fov_deg).c_str(), number(c.orbit_deg_per_s).c_str(), vec(c.frame.lo).c_str(),
+          vec(c.frame.hi).c_str());
+    }
   });
 }
 
@@ -332,9 +352,19 @@ render::FrameInput ParticleColumns::input() const {
   return f;
 }
 
+namespace {
+std::vector<EventSpec> camera_events(const Scene& scene) {
+  std::vector<EventSpec> out;
+  for (const EventSpec& e : scene.events)
+    if (e.action == EventAction::Camera) out.push_back(e);
+  return out;
+}
+}  // namespace
+
 RunPictures::RunPictures(const std::string& dir, const Scene& scene, std::array<int, 2> size)
     : dir_(dir),
-      renderer_(picture_settings({scene.camera, scene.render}, scene_defaults(scene), size, scene.file)) {
+      renderer_(picture_settings({scene.camera, scene.render, camera_events(scene)}, scene_defaults(scene), size,
+                                 scene.file)) {
   write_picture_keys(dir_ + "/render.toml", renderer_.settings());
 }
 

@@ -120,6 +120,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
 struct PictureKeys {
   CameraKeys camera;
   RenderKeys render;
+  std::vector<EventSpec> camera_events;  // action = "camera" only, in time order
 };
 PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides = {});
 

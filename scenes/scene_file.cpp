@@ -440,12 +440,14 @@ PictureKeys read_picture_keys(const std::string& path, const std::vector<std::st
   for (const std::string& o : overrides) apply_override(r, root, o);
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "camera" && key != "render") r.fail(&v, key, "unknown section; allowed: [camera], [render]");
-    if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
+    if (key != "camera" && key != "render" && key != "event")
+      r.fail(&v, key, "unknown section; allowed: [camera], [render], [[event]] (camera events)");
+    if (key != "event" && !v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
   }
   PictureKeys keys;
   if (auto s = table_section(r, root, "camera", false)) keys.camera = read_camera(r, *s);
   if (auto s = table_section(r, root, "render", false)) keys.render = read_render(r, *s);
+  keys.camera_events = read_camera_events(r, root);
   return keys;
 }
 

@@ -1,5 +1,6 @@
 // [[event]]: what happens when (docs/scene-format.md, "Events").
 #include <algorithm>
+#include <limits>
 
 #include "scene_sections.hpp"
 
@@ -93,6 +94,20 @@ void read_events(const Reader& r, const toml::table& root, Scene& scene) {
                  " s)");
     scene.events.push_back(e);
   }
+}
+
+std::vector<EventSpec> read_camera_events(const Reader& r, const toml::table& root) {
+  Scene none;
+  none.duration = std::numeric_limits<double>::infinity();
+  std::vector<EventSpec> out;
+  for (const Section& s : entries(r, root, "event")) {
+    const EventSpec e = read_event(r, s, none);
+    if (e.action != EventAction::Camera) r.fail(r.find(s, "action", true), s.name + ".action", "expected \"camera\"");
+    if (!out.empty() && e.time < out.back().time)
+      r.fail(r.find(s, "time", true), s.name + ".time", "events must be listed in time order");
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace tinydem::scene_toml

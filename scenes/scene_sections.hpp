@@ -9,6 +9,8 @@ namespace tinydem::scene_toml {
 CameraKeys read_camera(const Reader& r, const Section& s);   // scene_file.cpp
 // [[event]] entries, sorted by time (stable); needs the scene's groups and spawns.
 void read_events(const Reader& r, const toml::table& root, Scene& scene);
+// The [[event]] entries of a render.toml: camera events only, no run to check times against.
+std::vector<EventSpec> read_camera_events(const Reader& r, const toml::table& root);
 // [[measure]] entries.
 void read_measures(const Reader& r, const toml::table& root, Scene& scene);
 

@@ -184,3 +184,50 @@ TEST_CASE("bad events are input errors naming the key", "[events]") {
                              "action = \"add\"\ngroup = \"gate\"\n"));
   CHECK_THAT(order, Contains("event[1].time") && Contains("time order"));
 }
+
+#include "render/camera.hpp"
+
+TEST_CASE("a camera event switches the view at its time, blended over its transition", "[events]") {
+  render::RenderSettings s;
+  s.width = 200;
+  s.height = 100;
+  s.camera.automatic = false;
+  s.camera.position = {1, 0, 0};
+  s.camera.target = {0, 0, 0};
+  render::CameraCue cue;
+  cue.time = 1.0;
+  cue.transition = 0.5;
+  cue.camera = s.camera;
+  cue.camera.position = {0, 3, 0};
+  cue.camera.target = {0, 0, 1};
+  s.cues.push_back(cue);
+  auto eye = [&](double t) { return render::camera_view(s, t).eye; };
+  CHECK(eye(0.99).x == Approx(1));
+  CHECK(eye(1.0).x == Approx(1));  // the blend starts from the view before
+  CHECK(eye(1.5).y == Approx(3));  // and ends at the new camera
+  CHECK(eye(2.0).y == Approx(3));
+  CHECK(render::camera_view(s, 2.0).target.z == Approx(1));
+  // Half way through, the smoothstep weight is 1/2.
+  CHECK(eye(1.25).x == Approx(0.5));
+  CHECK(eye(1.25).y == Approx(1.5));
+}
+
+TEST_CASE("camera events of a run are kept in render.toml for tinydem render", "[events]") {
+  TempDir tmp;
+  const std::string scene = tmp.write("cam.toml", kScene + R"(
+[[event]]
+time = 0.2
+action = "camera"
+transition = 0.1
+camera = { position = [0.3, -0.3, 0.2], target = [0, 0, 0.05] }
+)");
+  const auto run = tinydem_test::run_tinydem({"run", scene, "--out", tmp.path("out"), "--size", "64x48"}, tmp.dir);
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const PictureKeys keys = read_picture_keys(tmp.path("out/render.toml"));
+  REQUIRE(keys.camera_events.size() == 1);
+  CHECK(keys.camera_events[0].time == 0.2);
+  CHECK(keys.camera_events[0].transition == Approx(0.1));
+  REQUIRE(keys.camera_events[0].camera.position);
+  CHECK(keys.camera_events[0].camera.position->x == Approx(0.3));
+}
