@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "../solver/effects.hpp"
+#include "builder_args_toml.hpp"
+#include "builders.hpp"
 #include "input_error.hpp"
 #include "scene.hpp"
 
@@ -517,14 +519,66 @@ Vec3 centroid(const std::vector<Element>& elements) {
   return pts.empty() ? sum : (1.0 / static_cast<double>(pts.size())) * sum;
 }
 
+// Adds a mesh group named name, failing on a duplicate name (at node).
+int add_group(const Reader& r, const Section& s, const toml::node* node, const std::string& name, const Vec3& centre,
+              Scene& scene) {
+  const auto dup = std::find(scene.group_names.begin(), scene.group_names.end(), name);
+  if (dup != scene.group_names.end())
+    r.fail(node ? node : &s.table, s.name + ".group",
+           "duplicate group name '" + name + "' (also mesh group " + std::to_string(dup - scene.group_names.begin()) + ")");
+  MeshGroup g;
+  g.centre = centre;
+  scene.mesh.groups.push_back(g);
+  scene.group_names.push_back(name);
+  return static_cast<int>(scene.mesh.groups.size()) - 1;
+}
+
+// The entry's `group` key (and its node), or "mesh<k>" for the next group k.
+std::pair<std::string, const toml::node*> group_name(const Reader& r, const Section& s, const Scene& scene) {
+  const toml::node* n = r.find(s, "group", false);
+  if (!n) return {"mesh" + std::to_string(scene.mesh.groups.size()), nullptr};
+  const std::string name = r.string(*n, s.name + ".group");
+  if (name.empty()) r.fail(n, s.name + ".group", "expected a non-empty name");
+  return {name, n};
+}
+
+// builder = "<name>" with the builder's keys in the same table: one group
+// per part of its output, "<group>" and "<group>.<part>".
+void read_builder_entry(const Reader& r, const Section& s, const toml::node& builder_node, Scene& scene) {
+  const std::string builder = r.string(builder_node, s.name + ".builder");
+  const auto [name, name_node] = group_name(r, s, scene);
+  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group"});
+  const std::vector<BuiltPart> parts = build(builder, args);
+  args.check_all_used(builder);
+  for (const BuiltPart& part : parts) {
+    if (part.elements.empty()) continue;
+    const int group = add_group(r, s, name_node, part.name.empty() ? name : name + "." + part.name, part.centre, scene);
+    for (Element e : part.elements) {
+      const std::string problem = geometry_problem(e);
+      if (!problem.empty())
+        r.fail(&builder_node, s.name + ".builder",
+               "builder '" + builder + "' made a degenerate element (" + problem + "); check its parameters");
+      e.group = group;
+      scene.mesh.elements.push_back(e);
+    }
+  }
+}
+
 void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
+  if (const toml::node* builder = r.find(s, "builder", false)) {
+    for (const char* other : {"shape", "file"})
+      if (const toml::node* n = r.find(s, other, false))
+        r.fail(n, s.name, std::string("expected one of 'shape', 'file' or 'builder', not both '") + other + "' and 'builder'");
+    read_builder_entry(r, s, *builder, scene);
+    return;
+  }
   r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group"});
   const int group = static_cast<int>(scene.mesh.groups.size());
   const double radius = r.number(s, "radius", kNonNegative, 0.0);
   const toml::node* shape = r.find(s, "shape", false);
   const toml::node* file = r.find(s, "file", false);
   if (shape && file) r.fail(file, s.name, "expected either 'shape' or 'file', not both");
-  if (!shape && !file) r.fail(&s.table, s.name, "missing key 'shape' or 'file'");
+  if (!shape && !file) r.fail(&s.table, s.name, "missing key 'shape' or 'file' (or 'builder')");
   if (shape) {
     if (const toml::node* n = r.find(s, "radii", false)) r.fail(n, s.name + ".radii", "only allowed with 'file'");
   } else if (const toml::node* n = r.find(s, "points", false)) {
@@ -533,21 +587,8 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
   std::vector<Element> elements =
       shape ? std::vector<Element>{read_shape(r, s, *shape, radius, group)} : read_mesh_entry_file(r, s, *file, radius, group);
 
-  std::string name = "mesh" + std::to_string(group);
-  const toml::node* name_node = r.find(s, "group", false);
-  if (name_node) {
-    name = r.string(*name_node, s.name + ".group");
-    if (name.empty()) r.fail(name_node, s.name + ".group", "expected a non-empty name");
-  }
-  const auto dup = std::find(scene.group_names.begin(), scene.group_names.end(), name);
-  if (dup != scene.group_names.end())
-    r.fail(name_node ? name_node : &s.table, s.name + ".group",
-           "duplicate group name '" + name + "' (also mesh[" + std::to_string(dup - scene.group_names.begin()) + "])");
-
-  MeshGroup g;
-  g.centre = centroid(elements);
-  scene.mesh.groups.push_back(g);
-  scene.group_names.push_back(name);
+  const auto [name, name_node] = group_name(r, s, scene);
+  add_group(r, s, name_node, name, centroid(elements), scene);
   scene.mesh.elements.insert(scene.mesh.elements.end(), elements.begin(), elements.end());
 }
 
