@@ -129,6 +129,11 @@ std::string profile_problem(const Profile& p) {
   return {};
 }
 
+void check_count(const BuilderArgs& args, const std::string& key, double count) {
+  if (count > kMaxElements)
+    args.fail(key, "would make " + show(count) + " elements, more than " + show(kMaxElements) + "; use fewer");
+}
+
 double element_radius(const BuilderArgs& args) { return args.number("radius", 0.0, ParamRange::non_negative()); }
 
 int segments(const BuilderArgs& args, int fallback) { return args.integer("segments", fallback, 3, 4096); }

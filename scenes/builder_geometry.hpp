@@ -43,6 +43,11 @@ std::vector<Element> revolve(const Profile& profile, const Vec3& centre, int seg
 // A profile whose last point equals its first is closed (a torus).
 std::string profile_problem(const Profile& profile);
 
+// The most elements one builder call may make (about 100 MB); a larger
+// request fails on key naming the count, before anything is allocated.
+constexpr double kMaxElements = 1e6;
+void check_count(const BuilderArgs& args, const std::string& key, double count);
+
 // Common keys.
 double element_radius(const BuilderArgs& args);   // "radius", >= 0, default 0
 int segments(const BuilderArgs& args, int fallback);  // "segments" around, in [3, 4096]

@@ -42,6 +42,7 @@ std::vector<BuiltPart> build_hourglass(const BuilderArgs& args) {
   const int rings = args.integer("rings", 24, 2, 1024);
   const int n = segments(args, 48);
   const double radius = element_radius(args);
+  check_count(args, "segments", 4.0 * n * (rings + 1));
   if (!(neck < bulb)) args.fail("neck_radius", "must be < bulb_radius = " + show(bulb) + " (got " + show(neck) + ")");
 
   const Profile upper = upper_half(neck, bulb, 0.5 * height, dome, rings);

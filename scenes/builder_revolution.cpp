@@ -9,6 +9,7 @@ std::vector<BuiltPart> build_revolution(const BuilderArgs& args) {
   const int n = segments(args, 48);
   const double radius = element_radius(args);
   const bool caps = args.boolean("caps", false);
+  check_count(args, "segments", 2.0 * n * (static_cast<double>(profile.size()) + 1));
   std::string problem = profile_problem(profile);
   if (!problem.empty()) args.fail("profile", problem);
   const bool closed = profile.size() > 2 && profile.front() == profile.back();

@@ -63,8 +63,8 @@ struct Scene {
 
   ParticleTable particles;  // [[particle]] entries, then the particles_file rows
   std::vector<SpawnSpec> spawns;
-  Mesh mesh;                // all [[mesh]] entries; one group per entry
-  std::vector<std::string> group_names;  // per mesh group: its `group` key, or "mesh<k>"
+  Mesh mesh;                // all [[mesh]] entries; one group per entry (per part of a builder's output)
+  std::vector<std::string> group_names;  // per mesh group: its `group` key, or "mesh<k>"; "<that>.<part>" for a builder's sub-part
 
   CameraKeys camera;        // [camera]
   RenderKeys render;        // [render]

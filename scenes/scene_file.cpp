@@ -554,7 +554,9 @@ void read_builder_entry(const Reader& r, const Section& s, const toml::node& bui
     if (part.elements.empty()) continue;
     const int group = add_group(r, s, name_node, part.name.empty() ? name : name + "." + part.name, part.centre, scene);
     for (Element e : part.elements) {
-      const std::string problem = geometry_problem(e);
+      bool finite = true;
+      for (int k = 0; k < vertex_count(e.shape); ++k) finite = finite && is_finite(e.v[k]);
+      const std::string problem = finite ? geometry_problem(e) : "coordinates beyond the range of double";
       if (!problem.empty())
         r.fail(&builder_node, s.name + ".builder",
                "builder '" + builder + "' made a degenerate element (" + problem + "); check its parameters");

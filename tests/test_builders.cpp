@@ -489,6 +489,7 @@ TEST_CASE("builders: bad parameters are input errors naming the key", "[builders
   check_message(error_of("hourglass", "neck_radus = 0.01\n"),
                 {"t.toml:1:", "mesh[0].neck_radus", "unknown key for builder 'hourglass'", "neck_radius"});
   check_message(error_of("hourglass", "segments = 2\n"), {"mesh[0].segments", "[3, 4096]"});
+  check_message(error_of("hourglass", "segments = 4096\nrings = 1024\n"), {"mesh[0].segments", "elements"});
   check_message(error_of("hourglass", "height = \"tall\"\n"), {"mesh[0].height", "expected a number"});
   check_message(error_of("hourglass", "centre = [0, 0]\n"), {"mesh[0].centre", "3 numbers"});
   check_message(error_of("hourglas", "builder = \"hourglas\"\n"),
@@ -554,5 +555,7 @@ TEST_CASE("a scene file builds groups '<group>' and '<group>.<part>' from a buil
   check_message(error(base + hourglass + "shape = \"point\"\n"), {"bad.toml:16:", "mesh[0]", "not both"});
   check_message(error(base + hourglass + "[[mesh]]\nbuilder = \"plate\"\ngroup = \"glass.gate\"\n"),
                 {"bad.toml:18:", "mesh[1].group", "duplicate group name 'glass.gate'"});
+  check_message(error(base + "[[mesh]]\nbuilder = \"disc\"\ncentre = [1.7e308, 0, 0]\ndisc_radius = 1e308\n"),
+                {"bad.toml:11:", "mesh[0].builder", "range of double"});
   check_message(error(base + "[[mesh]]\nbuilder = 3\n"), {"bad.toml:11:", "mesh[0].builder", "expected a string"});
 }
