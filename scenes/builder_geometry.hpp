@@ -43,9 +43,9 @@ std::vector<Element> revolve(const Profile& profile, const Vec3& centre, int seg
 // A profile whose last point equals its first is closed (a torus).
 std::string profile_problem(const Profile& profile);
 
-// The most elements one builder call may make (about 100 MB); a larger
+// The most elements one builder call may make (about 20 MB); a larger
 // request fails on key naming the count, before anything is allocated.
-constexpr double kMaxElements = 1e6;
+constexpr double kMaxElements = 2e5;
 void check_count(const BuilderArgs& args, const std::string& key, double count);
 
 // Common keys.
