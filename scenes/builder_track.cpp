@@ -41,7 +41,9 @@ std::vector<BuiltPart> build_track(const BuilderArgs& args) {
 
   const Vec3 t = unit(along), side = unit(cross(Vec3{0, 0, 1}, t)), n = cross(t, side);
   const Vec3 half = 0.5 * rails.width * side, lift = rails.height * n;
-  std::vector<Element> track{rectangle(start - half, end - half, start + half, radius),
+  Element floor = rectangle(start - half, end - half, start + half, radius);
+  floor.v[2] = end + half;  // the stop's edge, bit for bit
+  std::vector<Element> track{floor,
                              segment(start - half + lift, end - half + lift, rails.radius),
                              segment(start + half + lift, end + half + lift, rails.radius)};
   std::vector<BuiltPart> parts{{"", track, 0.5 * (start + end)}};

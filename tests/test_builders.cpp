@@ -133,6 +133,38 @@ bool no_edge_twice(const std::vector<Element>& elements) {
   return true;
 }
 
+// Whether the segment pq passes through the inside of triangle abc
+// (Moller-Trumbore; touching an edge or a vertex within eps does not count).
+bool pierces(const Vec3& p, const Vec3& q, const std::array<Vec3, 3>& t) {
+  const double eps = 1e-9;
+  const Vec3 d = q - p, e1 = t[1] - t[0], e2 = t[2] - t[0];
+  const Vec3 h = cross(d, e2);
+  const double det = dot(e1, h);
+  if (std::abs(det) < 1e-14 * norm(d) * norm(e1) * norm(e2)) return false;  // parallel (coplanar overlaps are not sought)
+  const Vec3 s = p - t[0];
+  const double u = dot(s, h) / det;
+  const Vec3 qv = cross(s, e1);
+  const double v = dot(d, qv) / det, w = dot(e2, qv) / det;
+  return u > eps && v > eps && u + v < 1 - eps && w > eps && w < 1 - eps;
+}
+
+// Brute force: a pair of faces that share no vertex must not meet, and no
+// face's edge may pass through a face that shares only a vertex with it.
+bool self_intersects(const std::vector<Element>& elements) {
+  const auto tris = triangles(elements);
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (std::size_t j = 0; j < tris.size(); ++j) {
+      if (i == j) continue;
+      int shared = 0;
+      for (const Vec3& a : tris[i])
+        for (const Vec3& b : tris[j]) shared += a == b;
+      if (shared >= 2) continue;  // neighbours across an edge (or the two halves of a rectangle)
+      for (int k = 0; k < 3; ++k)
+        if (pierces(tris[i][k], tris[i][(k + 1) % 3], tris[j])) return true;
+    }
+  return false;
+}
+
 double axis_distance(const Vec3& p, const Vec3& centre) { return std::hypot(p.x - centre.x, p.y - centre.y); }
 
 // --- closed forms of the polygonal solid of revolution ---
@@ -479,6 +511,36 @@ TEST_CASE("bend: the floor between the angles with the drop, rails as chains of 
       CHECK(best < 1e-12);
     }
   }
+}
+
+TEST_CASE("builders: no face passes through another", "[builders]") {
+  // Small meshes, so that the brute force over all pairs stays quick.
+  auto with = [](std::vector<BuiltPart> parts) {
+    std::vector<Element> all;
+    for (const BuiltPart& p : parts) all.insert(all.end(), p.elements.begin(), p.elements.end());
+    return all;
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"hourglass", "segments = 10\nrings = 6\n"},
+      {"hourglass", "segments = 5\nrings = 3\ndome = 0.9\nneck_radius = 0.039\n"},
+      {"funnel", "segments = 9\nbin_height = 0.05\n"},
+      {"silo", "segments = 7\n"},
+      {"revolution", "segments = 6\ncaps = true\nprofile = [[0.02, 0], [0.05, 0.03], [0.01, 0.06], [0.04, 0.09]]\n"},
+      {"revolution", "segments = 8\nprofile = [[0.1, 0], [0.12, 0], [0.12, 0.02], [0.1, 0.02], [0.1, 0]]\n"},
+      {"box", "lo = [0, 0, 0]\nhi = [1, 2, 3]\nopen_top = false\n"},
+      {"track", "start = [0, 0, 0.1]\nend = [0.3, 0.1, 0]\nend_stop = true\n"},
+      {"bend", "from_angle = 0\nto_angle = 360\ndrop = 0.001\nsegments = 24\n"},
+      {"bend", "from_angle = 30\nto_angle = -200\ndrop = -0.05\nsegments = 12\n"},
+  };
+  for (const auto& [builder, keys] : cases) {
+    CAPTURE(builder, keys);
+    CHECK_FALSE(self_intersects(with(run(builder, keys))));
+  }
+  // The check finds a crossing: a plate through the middle of a closed box.
+  std::vector<Element> crossed = with(run("box", "lo = [0, 0, 0]\nhi = [1, 1, 1]\nopen_top = false\n"));
+  const auto plate = run("plate", "centre = [0.5, 0.5, 0.5]\nsize = [2, 0.5]\n");
+  crossed.push_back(plate[0].elements[0]);
+  CHECK(self_intersects(crossed));
 }
 
 TEST_CASE("builders: bad parameters are input errors naming the key", "[builders]") {
