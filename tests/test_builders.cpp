@@ -54,6 +54,17 @@ std::string error_of(const std::string& builder, const std::string& keys) {
   return {};
 }
 
+template <class F>
+std::string error_of_call(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("expected an InputError");
+  return {};
+}
+
 void check_message(const std::string& message, const std::vector<std::string>& parts) {
   CAPTURE(message);
   CHECK(message.find('\n') == std::string::npos);
@@ -541,6 +552,58 @@ TEST_CASE("builders: no face passes through another", "[builders]") {
   const auto plate = run("plate", "centre = [0.5, 0.5, 0.5]\nsize = [2, 0.5]\n");
   crossed.push_back(plate[0].elements[0]);
   CHECK(self_intersects(crossed));
+}
+
+namespace {
+
+// BuilderArgs without TOML: numbers and vectors from maps; anything else
+// takes the fallback. Errors are InputErrors "<key>: <what>".
+struct MapArgs final : BuilderArgs {
+  std::map<std::string, double> numbers;
+  std::map<std::string, Vec3> vectors;
+
+  double number(const std::string& k, std::optional<double> fallback, const ParamRange& range) const override {
+    const auto it = numbers.find(k);
+    if (it == numbers.end()) return fallback ? *fallback : (fail(k, "missing"), 0.0);
+    if (!range.contains(it->second)) fail(k, "must be " + range.text());
+    return it->second;
+  }
+  int integer(const std::string& k, std::optional<int> fallback, int, int) const override {
+    const auto it = numbers.find(k);
+    return it != numbers.end() ? static_cast<int>(it->second) : fallback ? *fallback : (fail(k, "missing"), 0);
+  }
+  bool boolean(const std::string& k, std::optional<bool> fallback) const override {
+    return fallback ? *fallback : (fail(k, "missing"), false);
+  }
+  Vec3 vec3(const std::string& k, std::optional<Vec3> fallback) const override {
+    const auto it = vectors.find(k);
+    return it != vectors.end() ? it->second : fallback ? *fallback : (fail(k, "missing"), Vec3{});
+  }
+  std::array<double, 2> pair(const std::string& k, std::optional<std::array<double, 2>> fallback) const override {
+    return fallback ? *fallback : (fail(k, "missing"), std::array<double, 2>{});
+  }
+  std::vector<std::array<double, 2>> pairs(const std::string& k) const override { fail(k, "missing"); }
+  bool has(const std::string& k) const override { return numbers.count(k) + vectors.count(k) > 0; }
+  [[noreturn]] void fail(const std::string& k, const std::string& what) const override { throw InputError(k + ": " + what); }
+};
+
+}  // namespace
+
+TEST_CASE("builders take their parameters through any BuilderArgs", "[builders]") {
+  MapArgs args;
+  args.vectors = {{"start", {0, 0, 0.2}}, {"end", {0, 0.4, 0}}};
+  args.numbers = {{"width", 0.03}, {"rail_radius", 0.002}, {"radius", 0.001}};
+  const auto parts = build("track", args);
+  REQUIRE(parts.size() == 1);
+  REQUIRE(parts[0].elements.size() == 3);
+  CHECK(parts[0].elements[0].radius == 0.001);
+  CHECK(parts[0].elements[1].radius == 0.002);
+  CHECK(area({parts[0].elements[0]}) == Approx(0.03 * std::hypot(0.4, 0.2)).epsilon(1e-12));
+  args.numbers["rail_radius"] = -1;
+  check_message(error_of_call([&] { build("track", args); }), {"rail_radius", "> 0"});
+  check_message(error_of_call([&] { build("spiral", args); }), {"builder", "unknown builder 'spiral'", "bend"});
+  CHECK(builder_names() ==
+        std::vector<std::string>{"revolution", "hourglass", "funnel", "silo", "box", "plate", "disc", "track", "bend"});
 }
 
 TEST_CASE("builders: bad parameters are input errors naming the key", "[builders]") {
