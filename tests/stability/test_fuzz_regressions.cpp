@@ -96,6 +96,7 @@ TEST_CASE("fuzz seeds: valid inputs read, invalid ones throw InputError", "[stab
   // has trailing colour values, allowed only when no radii table is given: the
   // fuzz target and this test give one.)
   const std::set<std::string> valid = {"scene/pour.toml",     "scene/particles.toml",    "scene/files.toml",
+                                       "scene/builders.toml",
                                        "off/all_shapes.off",  "off/radius_index.off",
                                        "stl/ascii_two.stl",   "stl/binary_two.stl",      "stl/binary_solid_header.stl",
                                        "csv/two_rows.csv",    "csv/bom_crlf.csv",        "csv/header_only.csv"};
