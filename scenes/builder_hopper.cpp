@@ -30,6 +30,7 @@ std::vector<BuiltPart> build_funnel(const BuilderArgs& args) {
   const int n = segments(args, 48);
   const double radius = element_radius(args);
   require_below(args, "orifice_radius", orifice, "top_radius", top);
+  require_below(args, "radius", radius, "orifice_radius", orifice);  // else the walls' radius closes the orifice
 
   Profile profile{{orifice, 0.0}, {top, cone_height}};
   if (bin_height > 0) profile.push_back({top, cone_height + bin_height});
@@ -70,6 +71,7 @@ std::vector<BuiltPart> build_silo(const BuilderArgs& args) {
   const int n = segments(args, 48);
   const double radius = element_radius(args);
   require_below(args, "orifice_radius", orifice, "silo_radius", silo_radius);
+  require_below(args, "radius", radius, "orifice_radius", orifice);
   const Profile profile{{orifice, 0.0}, {silo_radius, 0.0}, {silo_radius, height}};
   return {{"", revolve(profile, centre, n, radius), centre},
           {"gate", revolve({{0.0, 0.0}, {orifice, 0.0}}, centre, n, radius), centre}};

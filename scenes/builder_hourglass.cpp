@@ -44,6 +44,7 @@ std::vector<BuiltPart> build_hourglass(const BuilderArgs& args) {
   const double radius = element_radius(args);
   check_count(args, "segments", 4.0 * n * (rings + 1));
   if (!(neck < bulb)) args.fail("neck_radius", "must be < bulb_radius = " + show(bulb) + " (got " + show(neck) + ")");
+  if (!(radius < neck)) args.fail("radius", "must be < neck_radius = " + show(neck) + ": the elements' radius would close the neck");
 
   const Profile upper = upper_half(neck, bulb, 0.5 * height, dome, rings);
   Profile profile;  // bottom pole, up through the neck (z = 0), to the top pole

@@ -611,6 +611,9 @@ TEST_CASE("builders: bad parameters are input errors naming the key", "[builders
                 {"t.toml:2:", "mesh[0].neck_radius", "< bulb_radius"});
   check_message(error_of("hourglass", "neck_radius = -0.01\n"), {"t.toml:1:", "mesh[0].neck_radius", "> 0"});
   check_message(error_of("hourglass", "radius = -0.001\n"), {"mesh[0].radius", ">= 0"});
+  check_message(error_of("hourglass", "radius = 0.01\nneck_radius = 0.01\n"), {"mesh[0].radius", "< neck_radius"});
+  check_message(error_of("funnel", "radius = 0.02\norifice_radius = 0.01\n"), {"mesh[0].radius", "< orifice_radius"});
+  check_message(error_of("silo", "radius = 0.02\norifice_radius = 0.01\n"), {"mesh[0].radius", "< orifice_radius"});
   check_message(error_of("hourglass", "neck_radus = 0.01\n"),
                 {"t.toml:1:", "mesh[0].neck_radus", "unknown key for builder 'hourglass'", "neck_radius"});
   check_message(error_of("hourglass", "segments = 2\n"), {"mesh[0].segments", "[3, 4096]"});
