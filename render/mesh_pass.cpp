@@ -75,7 +75,7 @@ bool hides_scene(const glm::dvec3& p0, const glm::dvec3& n, const MeshLook& look
 
 void add_faces(const Element& e, const MeshLook& look, std::vector<Face>& faces) {
   const glm::dvec3 n = g(face_normal(e));
-  const bool translucent = look.opacity < 1 && hides_scene(g(e.v[0]), n, look);
+  const bool translucent = look.opacity < 1 && (look.all_translucent || hides_scene(g(e.v[0]), n, look));
   // A face with a radius is touched on both offset surfaces; its rounded
   // edges are left out (a large STL mesh would need many capsules).
   const int copies = e.radius > 0 ? 2 : 1;

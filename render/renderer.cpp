@@ -110,7 +110,7 @@ Image Renderer::render(const FrameInput& frame) {
   const double frame_radius = box_radius(s.camera.frame);
 
   m.spheres.upload(pack_spheres(frame, s, origin));
-  const MeshLook look{origin, v.eye, box_centre(s.camera.frame), s.mesh_opacity, 0.004 * frame_radius};
+  const MeshLook look{origin, v.eye, box_centre(s.camera.frame), s.mesh_opacity, 0.004 * frame_radius, s.mesh_glass};
   m.mesh.upload(frame.mesh ? tessellate(*frame.mesh, look) : MeshGeometry{});
 
   glDisable(GL_CULL_FACE);

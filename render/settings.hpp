@@ -44,6 +44,7 @@ struct RenderSettings {
   bool overlay = true;       // text (title, time, frame, count) and the colour bar
   std::string title;         // first overlay line, usually the scene name
   double mesh_opacity = 0.3;  // of faces between the eye and the frame centre (1: all opaque)
+  bool mesh_glass = false;    // every face at mesh_opacity, as for a glass vessel seen from outside
   bool shadows = true;
 };
 

@@ -1,5 +1,6 @@
 // box (rectangles, normals inwards), plate (one rectangle) and disc
 // (triangles); the plate and the disc face up unless tilted.
+#include <cmath>
 #include <initializer_list>
 
 #include "builder_geometry.hpp"
@@ -56,6 +57,31 @@ std::vector<BuiltPart> build_box(const BuilderArgs& args) {
   return {{"", walls, 0.5 * (lo + hi)}};
 }
 
+// A rough surface: points of bump_radius (hemispheres standing out of the
+// face) on a hexagonal lattice of bump_spacing, where inside(x, y) holds.
+// Grains poured on a smooth face roll away; on the bumps they stay, as on
+// the rough base of a heap experiment.
+template <class Inside>
+void add_bumps(const BuilderArgs& args, const Vec3& centre, double extent, Inside inside, std::vector<Element>& out) {
+  const double r = args.number("bump_radius", 0.0, ParamRange::non_negative());
+  if (r == 0) return;
+  const double s = args.number("bump_spacing", 2.5 * r, ParamRange::positive());
+  if (s < 2 * r) args.fail("bump_spacing", "must be at least 2 bump_radius, so that bumps do not overlap");
+  const double row = s * std::sqrt(3.0) / 2;
+  const long n = long(extent / row) + 1;
+  if (double(2 * n + 1) * double(2 * n + 1) > 2e5) args.fail("bump_spacing", "too small: more than 2e5 bumps");
+  for (long j = -n; j <= n; ++j)
+    for (long i = -n; i <= n; ++i) {
+      const double x = (double(i) + (j % 2 ? 0.5 : 0.0)) * s, y = double(j) * row;
+      if (!inside(x, y, r)) continue;
+      Element e;
+      e.shape = Shape::Point;
+      e.v[0] = centre + Vec3{x, y, 0};
+      e.radius = r;
+      out.push_back(e);
+    }
+}
+
 std::vector<BuiltPart> build_plate(const BuilderArgs& args) {
   const Vec3 centre = args.vec3("centre", Vec3{});
   const auto size = args.pair("size", std::array<double, 2>{0.2, 0.2});
@@ -64,6 +90,8 @@ std::vector<BuiltPart> build_plate(const BuilderArgs& args) {
   const double radius = element_radius(args);
   const double a = 0.5 * size[0], b = 0.5 * size[1];
   std::vector<Element> plate{rectangle(centre + Vec3{-a, -b, 0}, centre + Vec3{a, -b, 0}, centre + Vec3{-a, b, 0}, radius)};
+  add_bumps(args, centre, std::max(a, b),
+            [&](double x, double y, double r) { return std::abs(x) <= a - r && std::abs(y) <= b - r; }, plate);
   apply(tilt, centre, plate);
   return {{"", plate, centre}};
 }
@@ -75,6 +103,8 @@ std::vector<BuiltPart> build_disc(const BuilderArgs& args) {
   const Tilt tilt = read_tilt(args);
   const double radius = element_radius(args);
   std::vector<Element> disc = revolve({{disc_radius, 0.0}, {0.0, 0.0}}, centre, n, radius);  // normal +z
+  add_bumps(args, centre, disc_radius,
+            [&](double x, double y, double r) { return std::hypot(x, y) <= disc_radius * std::cos(M_PI / n) - r; }, disc);
   apply(tilt, centre, disc);
   return {{"", disc, centre}};
 }

@@ -160,12 +160,12 @@ int cli_run(const Args& args) {
   std::signal(SIGTERM, on_interrupt);
 
   FrameWriter writer(out, a.vtk, a.resume);
-  Measurements measures(out, scene, a.resume);
+  Measurements measures(out, sim, a.resume);
   std::unique_ptr<RunPictures> pictures;  // rendered after each CSV frame, encoded on a worker thread
   if (a.render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
   if (a.resume) {
     writer.resume(first);
-    measures.resume(first);
+    measures.resume(sim.frame_step(first));
     if (pictures) pictures->resume(sim);
   }
   // A frame's restart file is written once all its other files are: the
@@ -181,7 +181,7 @@ int cli_run(const Args& args) {
   auto write_frame = [&](int frame) {
     flush_restart();
     writer.write(frame, sim);
-    measures.sample(frame, sim);
+    measures.sample(sim, true);
     if (pictures) pictures->write(frame, sim);
     pending_restart = encode_restart(sim, frame, fingerprint);
   };
@@ -195,7 +195,9 @@ int cli_run(const Args& args) {
   for (int frame = first + 1; frame <= scene.frames; ++frame) {
     const std::int64_t target = sim.frame_step(frame);
     while (sim.world().step_count() < target) {
-      sim.advance_to(std::min(target, sim.world().step_count() + 200));
+      const std::int64_t sample = measures.next_sample(sim.world().step_count());
+      sim.advance_to(std::min({target, sim.world().step_count() + 200, sample}));
+      if (sim.world().step_count() == sample && sample < target) measures.sample(sim, false);
       progress.show(sim.world().step_count(), sim.world().time(), sim.world().particles().size());
       const double travel = sim.world().max_speed() * sim.world().dt();
       if (!warned_travel && travel > travel_limit) {

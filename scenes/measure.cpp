@@ -1,5 +1,7 @@
 #include "measure.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -18,15 +20,17 @@ std::unique_ptr<Probe> make_probe(const MeasureSpec& spec) {
   return nullptr;
 }
 
-Measurements::Measurements(std::string dir, const Scene& scene, bool resume) : dir_(std::move(dir)) {
-  for (const MeasureSpec& m : scene.measures) measures_.push_back({m, make_probe(m), {}});
+Measurements::Measurements(std::string dir, const Simulation& sim, bool resume) : dir_(std::move(dir)) {
+  const double dt = sim.world().dt();
+  for (const MeasureSpec& m : sim.scene().measures)
+    measures_.push_back({m, make_probe(m), {}, m.interval > 0 ? std::max<std::int64_t>(1, std::llround(m.interval / dt)) : 0});
   if (resume) return;
   std::error_code ec;
   std::filesystem::remove(dir_ + "/summary.csv", ec);
   for (const Entry& e : measures_) std::filesystem::remove(dir_ + "/" + e.spec.name + ".csv", ec);
 }
 
-void Measurements::resume(int frame) {
+void Measurements::resume(std::int64_t step) {
   for (Entry& e : measures_) {
     const std::string path = dir_ + "/" + e.spec.name + ".csv";
     std::string text;
@@ -46,17 +50,17 @@ void Measurements::resume(int frame) {
         row.push_back(std::strtod(p, &end));
         if (*end != ',') break;
       }
-      if (row[0] > frame) break;
+      if (row[0] > double(step)) break;
       e.rows.push_back(std::move(row));
     }
-    if (e.rows.empty() || e.rows.back()[0] != frame)
-      throw InputError(path + ": has no rows of frame " + std::to_string(frame) + " (needed to resume)");
+    if (e.rows.empty() || e.rows.back()[0] != double(step))
+      throw InputError(path + ": has no rows of step " + std::to_string(step) + " (needed to resume)");
   }
 }
 
 void Measurements::write(const Entry& e) const {
   write_file_atomically(dir_ + "/" + e.spec.name + ".csv", [&](std::FILE* f) {
-    put(f, "frame,time,%s\n", e.probe->columns().c_str());
+    put(f, "step,time,%s\n", e.probe->columns().c_str());
     for (const std::vector<double>& row : e.rows) {
       for (std::size_t k = 0; k < row.size(); ++k) put(f, k ? ",%.17g" : "%.17g", row[k]);
       put(f, "\n");
@@ -64,13 +68,23 @@ void Measurements::write(const Entry& e) const {
   });
 }
 
-void Measurements::sample(int frame, const Simulation& sim) {
+std::int64_t Measurements::next_sample(std::int64_t step) const {
+  std::int64_t next = INT64_MAX;
+  for (const Entry& e : measures_)
+    if (e.interval > 0) next = std::min(next, (step / e.interval + 1) * e.interval);
+  return next;
+}
+
+void Measurements::sample(const Simulation& sim, bool frame) {
+  const std::int64_t step = sim.world().step_count();
   for (Entry& e : measures_) {
-    for (std::vector<double>& values : e.probe->sample(sim)) {
-      values.insert(values.begin(), {double(frame), sim.world().time()});
-      e.rows.push_back(std::move(values));
-    }
-    write(e);
+    const bool due = frame || (e.interval > 0 && step % e.interval == 0);
+    if (due && (e.rows.empty() || e.rows.back()[0] != double(step)))
+      for (std::vector<double>& values : e.probe->sample(sim)) {
+        values.insert(values.begin(), {double(step), sim.world().time()});
+        e.rows.push_back(std::move(values));
+      }
+    if (frame) write(e);
   }
 }
 

@@ -1,6 +1,7 @@
 // type = "rolling": each particle's speed v and spin |omega| R; rolling
 // without slipping on a surface gives |omega| R / v = 1. Also each
-// particle's travel time: the first frame its centre is below `finish`.
+// particle's travel time: from its first sample to the first sample with
+// its centre below `finish`.
 #include <cmath>
 #include <limits>
 #include <map>
@@ -35,7 +36,7 @@ class RollingProbe : public Probe {
   std::vector<SummaryRow> summarize(const std::vector<std::vector<double>>& rows, const Simulation&) const override {
     double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
     int samples = 0;
-    std::map<int, double> arrival;  // id -> time
+    std::map<int, double> start, arrival;  // id -> time
     for (const std::vector<double>& r : rows) {
       const int id = int(r[2]);
       if (r[9] > 0) {
@@ -44,7 +45,8 @@ class RollingProbe : public Probe {
         hi = std::max(hi, r[8]);
         ++samples;
       }
-      if (r[5] < spec_.finish && !arrival.count(id)) arrival[id] = r[1];
+      if (!start.count(id)) start[id] = r[1];
+      if (r[5] < spec_.finish && !arrival.count(id)) arrival[id] = r[1] - start[id];
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<SummaryRow> out{{"", "spin_ratio_mean", samples ? sum / samples : nan, "1"},

@@ -215,6 +215,7 @@ render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDe
   s.shadows = k.shadows;
   s.title = k.title ? *k.title : d.title;
   s.mesh_opacity = k.mesh_opacity;
+  s.mesh_glass = k.mesh_glass;
   return s;
 }
 
@@ -239,6 +240,7 @@ void write_picture_keys(const std::string& path, const render::RenderSettings& s
     put(f, "shadows = %s\n", s.shadows ? "true" : "false");
     put(f, "title = %s\n", toml_string(s.title).c_str());
     put(f, "mesh_opacity = %s\n", number(s.mesh_opacity).c_str());
+    put(f, "mesh_glass = %s\n", s.mesh_glass ? "true" : "false");
     for (const render::CameraCue& q : s.cues) {
       const render::CameraSpec& c = q.camera;
       put(f, "\n[[event]]\ntime = %s\naction = \"camera\"\ntransition = %s\n", number(q.time).c_str(),

@@ -41,6 +41,7 @@ struct RenderKeys {
   bool overlay = true, antialias = true, shadows = true;
   std::optional<std::string> title;             // omitted: the scene name
   double mesh_opacity = 0.3;
+  bool mesh_glass = false;                      // every face translucent, not only the near ones
 };
 
 // [[event]]: something that happens at a time of the run, between steps.
@@ -66,6 +67,7 @@ struct MeasureSpec {
   std::string name;
   MeasureType type = MeasureType::Flow;
   double below = 0;          // flow: particles whose centre is lower than this z have passed
+  double interval = 0;       // s between samples; 0 = at the frames only
   Vec3 axis;                 // repose: the heap's vertical axis passes through (axis.x, axis.y)
   double base = 0;           // repose: z of the surface the heap stands on
   std::optional<Box> region; // rolling: only samples inside it count for the spin ratio

@@ -421,7 +421,8 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
 
 
 RenderKeys read_render(const Reader& r, const Section& s) {
-  r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity"});
+  r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity",
+                   "mesh_glass"});
   RenderKeys k;
   if (const toml::node* n = r.find(s, "size", false)) {
     const toml::array* a = n->as_array();
@@ -447,6 +448,7 @@ RenderKeys read_render(const Reader& r, const Section& s) {
   k.shadows = boolean(r, s, "shadows", k.shadows);
   if (const toml::node* n = r.find(s, "title", false)) k.title = r.string(*n, "render.title");
   k.mesh_opacity = r.number(s, "mesh_opacity", Range{0, 1, false, false, "in [0, 1]"}, k.mesh_opacity);
+  k.mesh_glass = boolean(r, s, "mesh_glass", k.mesh_glass);
   return k;
 }
 

@@ -29,21 +29,22 @@ MeasureSpec read_measure(const Reader& r, const Section& s, const Scene& scene) 
 
   switch (m.type) {
     case MeasureType::Flow:
-      r.check_keys(s, {"type", "name", "below"});
+      r.check_keys(s, {"type", "name", "below", "interval"});
       m.below = r.number(s, "below", kAnyNumber);
       break;
     case MeasureType::Repose:
-      r.check_keys(s, {"type", "name", "axis", "base"});
+      r.check_keys(s, {"type", "name", "axis", "base", "interval"});
       m.axis = r.vec3(s, "axis", Vec3{});
       m.base = r.number(s, "base", kAnyNumber, 0.0);
       break;
     case MeasureType::Rolling:
-      r.check_keys(s, {"type", "name", "region", "finish", "min_speed"});
+      r.check_keys(s, {"type", "name", "region", "finish", "min_speed", "interval"});
       if (r.find(s, "region", false)) m.region = r.box(s, "region");
       m.finish = r.number(s, "finish", kAnyNumber);
       m.min_speed = r.number(s, "min_speed", kPositive, m.min_speed);
       break;
   }
+  m.interval = r.number(s, "interval", kNonNegative, 0.0);
   return m;
 }
 
