@@ -47,9 +47,14 @@ target_link_libraries(tinydem_render PUBLIC tinydem_solver ${OSMESA_LIBRARY} Thr
 
 # scenes/: scene files, readers and writers, the command line (cli_*.cpp and main.cpp).
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
-list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/main\\.cpp$")
+list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/(main|mesh_check)\\.cpp$")
+# CGAL (header-only) only in scenes/mesh_check.cpp: its target adds -frounding-math
+# and its headers compile slowly, so it is a library of its own, linked privately.
+find_package(CGAL REQUIRED)
+add_library(tinydem_mesh_check STATIC ${CMAKE_SOURCE_DIR}/scenes/mesh_check.cpp)
+target_link_libraries(tinydem_mesh_check PUBLIC tinydem_solver PRIVATE CGAL::CGAL)
 add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
-target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tomlplusplus::tomlplusplus)
+target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tinydem_mesh_check tomlplusplus::tomlplusplus)
 target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/main.cpp)

@@ -19,6 +19,9 @@ const char* const kUsage =
     "  compare A.png B.png [--tolerance T] [--max-pixels N]\n"
     "      pixels differing by more than T (0-255), largest difference, PSNR; exit 1 beyond N pixels\n"
     "  movie DIR [--fps F] [--out FILE.mp4]   DIR/frame%06d.png into an MP4 (needs ffmpeg)\n"
+    "  check-mesh FILE [--radius R] [--particle-radius r] [--travel d]\n"
+    "      check an OFF/STL/OBJ/PLY mesh: degenerate faces, self-intersections, orientation, thin faces\n"
+    "      (R: element radius, r: smallest particle radius, d: largest step travel, all m); exit 1 on errors\n"
     "  scenes      list the built-in scenes\n"
     "  help        this text\n";
 
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
     if (command == "render") return tinydem::cli_render(args);
     if (command == "compare") return tinydem::cli_compare(args);
     if (command == "movie") return tinydem::cli_movie(args);
+    if (command == "check-mesh") return tinydem::cli_check_mesh(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

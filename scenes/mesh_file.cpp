@@ -1,6 +1,7 @@
 // Mesh files: OFF (faces of 1 to 4 vertices, optional radius index) and STL
-// (ASCII or binary, triangles). Errors are one-line InputErrors naming the
-// file and the line (binary STL: the triangle index).
+// (ASCII or binary, triangles) here; OBJ (mesh_obj.cpp) and PLY (mesh_ply.cpp)
+// by extension. Errors are one-line InputErrors naming the file and the line
+// (binary STL and PLY: the triangle or element index).
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -16,36 +17,18 @@
 #include <vector>
 
 #include "input_error.hpp"
+#include "mesh_readers.hpp"
 #include "scene.hpp"
 
 namespace tinydem {
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-[[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
-  throw InputError(path + ":" + std::to_string(line) + ": " + what);
-}
-
-// Whole-token parses: "1.5x" or "" are not numbers.
-bool parse_double(const std::string& token, double& out) {
-  if (token.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size();
-}
-
-bool parse_integer(const std::string& token, long long& out) {
-  if (token.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtoll(token.c_str(), &end, 10);
-  return errno == 0 && end == token.c_str() + token.size();
-}
+using mesh_io::fail;
+using mesh_io::is_parallelogram;
+using mesh_io::lower;
+using mesh_io::parse_double;
+using mesh_io::parse_integer;
 
 std::string read_all(const std::string& path) {
   std::error_code ec;
@@ -103,12 +86,6 @@ Vec3 off_vertex(const std::string& path, int line, const std::vector<std::string
     v[c] = x;
   }
   return v;
-}
-
-// Tolerance 1e-6 relative to the size of the quad (its longer diagonal).
-bool is_parallelogram(const Element& e) {
-  const double size = std::max(norm(e.v[2] - e.v[0]), norm(e.v[3] - e.v[1]));
-  return norm(e.v[0] + e.v[2] - e.v[1] - e.v[3]) <= 1e-6 * size;
 }
 
 // "k i0 .. ik-1 [r]"; with radii empty, trailing tokens (colours) are ignored.
@@ -336,10 +313,13 @@ std::vector<Element> read_ascii_stl(const std::string& path, const std::string& 
 std::vector<Element> read_mesh_file(const std::string& path, double radius, const std::vector<double>& radii,
                                     int group) {
   const std::string ext = lower(std::filesystem::path(path).extension().string());
-  if (ext != ".off" && ext != ".stl")
-    throw InputError(path + ": expected .off or .stl, got '" + std::filesystem::path(path).extension().string() + "'");
+  if (ext != ".off" && ext != ".stl" && ext != ".obj" && ext != ".ply")
+    throw InputError(path + ": expected .off, .stl, .obj or .ply, got '" +
+                     std::filesystem::path(path).extension().string() + "'");
   const std::string data = read_all(path);
   if (ext == ".off") return read_off(path, data, radius, radii, group);
+  if (ext == ".obj") return mesh_io::read_obj(path, data, radius, group);
+  if (ext == ".ply") return mesh_io::read_ply(path, data, radius, group);
   if (!is_binary_stl_size(data) && looks_ascii_stl(data)) return read_ascii_stl(path, data, radius, group);
   return read_binary_stl(path, data, radius, group);
 }

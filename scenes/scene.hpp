@@ -85,9 +85,10 @@ struct PictureKeys {
 };
 PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides = {});
 
-// Reads an OFF or STL mesh (by extension, case-insensitive) into elements
-// with the given radius; OFF faces may have 1-4 vertices and an optional
-// trailing integer that indexes radii. Throws InputError naming file and line.
+// Reads an OFF, STL, OBJ or PLY mesh (by extension, case-insensitive) into
+// elements with the given radius; OFF faces may have 1-4 vertices and an
+// optional trailing integer that indexes radii (OBJ: f, l and p statements;
+// PLY: faces of 3 or 4). Throws InputError naming file and line.
 std::vector<Element> read_mesh_file(const std::string& path, double radius, const std::vector<double>& radii,
                                     int group);
 
