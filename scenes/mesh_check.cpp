@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <vector>
 #include <utility>
 
 #include "mesh_check.hpp"
@@ -34,19 +35,44 @@ std::string num(double x) {
   return s;
 }
 
-// Vertices merged by exact coordinates (-0 and +0 are one), so that faces
-// sharing an edge share two vertex ids.
+// A vertex closer than this fraction of the mesh's bounding-box diagonal to
+// one before it is that vertex: the same corner computed two ways (v2 of a
+// rectangle as v1 + v3 - v0, say) differs in the last bits.
+constexpr double kMerge = 1e-9;
+
+// Vertices merged within a tolerance, so that faces sharing an edge share two
+// vertex ids; a merged vertex keeps the coordinates it first came with.
 class Vertices {
  public:
+  Vertices(const Box& bounds) : lo_(bounds.lo), tol_(kMerge * norm(bounds.hi - bounds.lo)) {}
+
   std::size_t id(const Vec3& p) {
-    const auto [it, added] = index_.try_emplace({p.x, p.y, p.z}, points_.size());
-    if (added) points_.push_back(p);
-    return it->second;
+    const std::array<long long, 3> c = cell(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells_.end()) continue;
+          for (std::size_t k : it->second)
+            if (norm(points_[k] - p) <= tol_) return k;
+        }
+    cells_[c].push_back(points_.size());
+    points_.push_back(p);
+    return points_.size() - 1;
   }
   const Vec3& operator[](std::size_t k) const { return points_[k]; }
 
  private:
-  std::map<std::array<double, 3>, std::size_t> index_;
+  // Cells of side tol (at least the smallest double step); within the bounds,
+  // so that the indices stay below about 1 / kMerge.
+  std::array<long long, 3> cell(const Vec3& p) const {
+    std::array<long long, 3> c{};
+    for (int k = 0; k < 3; ++k) c[k] = tol_ > 0 ? static_cast<long long>(std::floor((p[k] - lo_[k]) / tol_)) : 0;
+    return c;
+  }
+  Vec3 lo_;
+  double tol_;
+  std::map<std::array<long long, 3>, std::vector<std::size_t>> cells_;
   std::vector<Vec3> points_;
 };
 
@@ -138,9 +164,13 @@ bool triangles_cross(const Vertices& pts, const Tri& a, const Tri& b) {
 // Element pairs (first < second) of one group whose faces cross.
 std::set<std::pair<std::size_t, std::size_t>> crossing_elements(const Vertices& pts, const std::vector<Face>& faces) {
   std::vector<Tri> tris;
+  auto add_tri = [&](std::size_t element, std::size_t a, std::size_t b, std::size_t c) {
+    // Merged vertices may make a near-degenerate face collinear; CGAL's triangle tests expect none.
+    if (!CGAL::collinear(point(pts[a]), point(pts[b]), point(pts[c]))) tris.push_back({element, {a, b, c}});
+  };
   for (const Face& f : faces) {
-    tris.push_back({f.element, {f.v[0], f.v[1], f.v[2]}});
-    if (f.n == 4) tris.push_back({f.element, {f.v[0], f.v[2], f.v[3]}});
+    add_tri(f.element, f.v[0], f.v[1], f.v[2]);
+    if (f.n == 4) add_tri(f.element, f.v[0], f.v[2], f.v[3]);
   }
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
   std::vector<Box> boxes;
@@ -243,10 +273,22 @@ MeshReport check_mesh(const std::vector<Element>& elements, std::size_t group_co
   MeshReport r;
   r.groups = group_count;
   r.group.resize(group_count);
+  auto finite = [](const Element& e) {
+    bool ok = true;
+    for (int k = 0; k < vertex_count(e.shape); ++k) ok = ok && is_finite(e.v[k]);
+    return ok;
+  };
   bool any = false;
-  Vertices pts;
-  std::vector<std::vector<Face>> faces(group_count);
+  for (const Element& e : elements)
+    if (finite(e))
+      for (int k = 0; k < vertex_count(e.shape); ++k) {
+        if (!any) r.bounds = {e.v[k], e.v[k]}, any = true;
+        for (int c = 0; c < 3; ++c)
+          r.bounds.lo[c] = std::min(r.bounds.lo[c], e.v[k][c]), r.bounds.hi[c] = std::max(r.bounds.hi[c], e.v[k][c]);
+      }
 
+  Vertices pts(r.bounds);
+  std::vector<std::vector<Face>> faces(group_count);
   for (std::size_t i = 0; i < elements.size(); ++i) {
     const Element& e = elements[i];
     const int n = vertex_count(e.shape);
@@ -256,16 +298,9 @@ MeshReport check_mesh(const std::vector<Element>& elements, std::size_t group_co
       case Shape::Triangle: ++r.triangles; break;
       case Shape::Rectangle: ++r.rectangles; break;
     }
-    bool finite = true;
-    for (int k = 0; k < n; ++k) finite = finite && is_finite(e.v[k]);
-    if (!finite) {
+    if (!finite(e)) {
       add(r.errors, "non_finite", i, "a vertex coordinate is not finite");
       continue;
-    }
-    for (int k = 0; k < n; ++k) {
-      if (!any) r.bounds = {e.v[k], e.v[k]}, any = true;
-      for (int c = 0; c < 3; ++c)
-        r.bounds.lo[c] = std::min(r.bounds.lo[c], e.v[k][c]), r.bounds.hi[c] = std::max(r.bounds.hi[c], e.v[k][c]);
     }
     if (!(e.radius >= 0) || !std::isfinite(e.radius))
       add(r.errors, "radius", i, "radius " + num(e.radius) + " m: expected a finite number >= 0");
@@ -282,7 +317,11 @@ MeshReport check_mesh(const std::vector<Element>& elements, std::size_t group_co
     if (n >= 3) {
       Face f{i, n, {}};
       for (int k = 0; k < n; ++k) f.v[k] = pts.id(e.v[k]);
-      faces[e.group].push_back(f);
+      bool distinct = true;
+      for (int a = 0; a < n; ++a)
+        for (int b = a + 1; b < n; ++b) distinct = distinct && f.v[a] != f.v[b];
+      if (distinct) faces[e.group].push_back(f);
+      else add(r.errors, "degenerate", i, "two vertices closer than the merge tolerance (1e-9 of the mesh size)");
     }
     const double band = 2 * e.radius + 2 * options.particle_radius_min;
     if (options.step_travel > 0 && std::isfinite(e.radius) && band < options.step_travel)

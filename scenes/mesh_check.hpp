@@ -23,8 +23,9 @@ struct MeshProblem {
   std::string what;      // one line, without the element indices
 };
 
-// Per group: its triangles and rectangles as one surface. Edges are matched by
-// exact vertex coordinates; degenerate faces take no part.
+// Per group: its triangles and rectangles as one surface. Vertices closer
+// than 1e-9 of the mesh's bounding-box diagonal are one; degenerate faces
+// take no part.
 struct GroupSummary {
   std::size_t faces = 0;               // non-degenerate triangles and rectangles
   std::size_t components = 0;          // edge-connected pieces

@@ -87,6 +87,7 @@ std::vector<Element> read_obj(const std::string& path, const std::string& data, 
                            "ignored)");
     }
   }
+  if (line == 0) throw InputError(path + ": empty file: expected OBJ statements (v, f, l, p)");
   if (pending.empty()) fail(path, line, "zero faces");
 
   std::vector<Element> elements;
