@@ -249,10 +249,11 @@ void check_orientation(const Vertices& pts, const std::vector<Face>& faces, Grou
       }
     }
     std::vector<MeshProblem>& list = closed ? report.errors : report.warnings;
-    const std::string surface = closed ? "closed surface" : "open surface";
+    const std::string surface = closed ? "a closed surface" : "an open surface";
     if (!orientable) {
       add(list, "orientation", faces[conflict].element,
-          "the " + surface + " is not orientable: no orientation of its faces agrees across every edge");
+          "on " + surface + " that cannot be oriented (like a Moebius band): no orientation of its faces " +
+              "agrees across every edge");
       continue;
     }
     std::size_t flipped = 0;
@@ -261,7 +262,7 @@ void check_orientation(const Vertices& pts, const std::vector<Face>& faces, Grou
     for (std::size_t f : component)
       if (flip[f] == minority)
         add(list, "orientation", faces[f].element,
-            "flipped against its neighbours on a " + surface + " (its shared edges run the same way as theirs)");
+            "flipped against its neighbours on " + surface + " (its shared edges run the same way as theirs)");
     if (closed)
       for (std::size_t f : component) g.volume += (flip[f] == minority ? -1 : 1) * signed_volume(pts, faces[f]);
   }

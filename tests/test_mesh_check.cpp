@@ -251,7 +251,7 @@ TEST_CASE("orientation on open surfaces is a warning; a Moebius band is not orie
   CHECK(moebius.group[0].components == 1);
   CHECK(moebius.group[0].boundary_edges == 2 * static_cast<std::size_t>(n));  // one boundary, twice around
   REQUIRE(of_kind(moebius.warnings, "orientation").size() == 1);
-  CHECK_THAT(of_kind(moebius.warnings, "orientation")[0].what, Contains("not orientable"));
+  CHECK_THAT(of_kind(moebius.warnings, "orientation")[0].what, Contains("cannot be oriented"));
 }
 
 TEST_CASE("an edge of three faces is non-manifold and leaves the group open", "[mesh_check]") {
