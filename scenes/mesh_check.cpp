@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -44,7 +45,9 @@ constexpr double kMerge = 1e-9;
 // vertex ids; a merged vertex keeps the coordinates it first came with.
 class Vertices {
  public:
-  Vertices(const Box& bounds) : lo_(bounds.lo), tol_(kMerge * norm(bounds.hi - bounds.lo)) {}
+  explicit Vertices(const Box& bounds) : lo_(bounds.lo), tol_(kMerge * norm(bounds.hi - bounds.lo)) {
+    if (!std::isfinite(tol_)) tol_ = 0;  // coordinates near the largest double: merge only equal points
+  }
 
   std::size_t id(const Vec3& p) {
     const std::array<long long, 3> c = cell(p);
