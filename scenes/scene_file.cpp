@@ -19,229 +19,28 @@
 #include <string>
 #include <vector>
 
-#include "../solver/effects.hpp"
-#include "input_error.hpp"
+#include "builder_args_toml.hpp"
+#include "builders.hpp"
 #include "scene.hpp"
+#include "scene_sections.hpp"
 
 namespace tinydem {
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace scene_toml;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A table of the scene and the name messages use for it: "run", "particle[3]".
-struct Section {
-  const toml::table& table;
-  std::string name;
-};
-
-// An accepted interval for a number, and how to say it in a message.
-struct Range {
-  double lo, hi;
-  bool lo_open, hi_open;
-  const char* text;  // empty: any finite number
-
-  bool contains(double x) const {
-    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  }
-};
-
-const Range kAnyNumber{-kInf, kInf, false, false, ""};
-const Range kPositive{0, kInf, true, false, "> 0"};
-const Range kNonNegative{0, kInf, false, false, ">= 0"};
-const Range kRestitution{0, 1, true, false, "in (0, 1]"};
-const Range kPoisson{-1, 0.5, true, true, "in (-1, 0.5)"};
-
-std::string one_line(std::string_view text) {
-  std::string s(text);
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const auto& it : items) s += (s.empty() ? "" : ", ") + it;
-  return s;
-}
-
-std::string all_effect_names() {
-  std::vector<std::string> names;
-  for (unsigned k = 0; k < kEffectCount; ++k) names.push_back(effect_name(1u << k));
-  return join(names);
-}
-
-// Typed access to the parsed document with the error messages of the format.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  const std::string& file() const { return file_; }
-
-  // "<file>:<line>" for a node read from the file, "<file>: --set <text>" for
-  // one that came from an override, plain "<file>" when there is no source.
-  std::string where(const toml::node* n) const {
-    if (!n) return file_;
-    const toml::source_region& src = n->source();
-    if (src.path && *src.path != file_) return file_ + ": " + *src.path;
-    if (src.begin.line == 0) return file_;
-    return file_ + ":" + std::to_string(src.begin.line);
-  }
-
-  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& what) const {
-    throw InputError(where(n) + ": " + key + ": " + what);
-  }
-
-  // Relative paths in a scene are relative to the scene file's directory.
-  std::string resolve(const std::string& path) const {
-    const fs::path p(path);
-    if (p.is_absolute()) return path;
-    return (fs::path(file_).parent_path() / p).string();
-  }
-
-  toml::table parse() const {
-    std::error_code ec;
-    if (!fs::exists(file_, ec)) throw InputError(file_ + ": no such file");
-    if (fs::is_directory(file_, ec)) throw InputError(file_ + ": is a directory, expected a scene file");
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) throw InputError(file_ + ": cannot open the file for reading");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) throw InputError(file_ + ": cannot read the file");
-
-    toml::table root;
-    try {
-      root = toml::parse(text, file_);
-    } catch (const toml::parse_error& e) {
-      throw InputError(file_ + ":" + std::to_string(e.source().begin.line) +
-                       ": TOML syntax error: " + one_line(e.description()));
-    }
-    if (root.empty()) throw InputError(file_ + ": the file is empty: expected at least [run] and [material]");
-    return root;
-  }
-
-  // Rejects keys of s that are not in allowed, naming the ones that are.
-  void check_keys(const Section& s, const std::vector<std::string>& allowed) const {
-    for (auto&& [k, v] : s.table) {
-      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
-        fail(&v, s.name + "." + std::string(k.str()), "unknown key; allowed: " + join(allowed));
-    }
-  }
-
-  // The node of key in s; nullptr when it is absent and not required.
-  const toml::node* find(const Section& s, const char* key, bool required) const {
-    const toml::node* n = s.table.get(key);
-    if (!n && required) {
-      const bool entry = s.name.find('[') != std::string::npos;  // "particle[3]" vs "[material]"
-      fail(&s.table, entry ? s.name : "[" + s.name + "]", std::string("missing key '") + key + "'");
-    }
-    return n;
-  }
-
-  // --- values of nodes ---
-
-  // Integers are accepted where a number is expected (2500 as 2500.0).
-  double number(const toml::node& n, const std::string& key, const Range& range = kAnyNumber) const {
-    double x = 0;
-    if (const auto* i = n.as_integer())
-      x = static_cast<double>(i->get());
-    else if (const auto* f = n.as_floating_point())
-      x = f->get();
-    else
-      fail(&n, key, range.text[0] ? std::string("expected a number ") + range.text : "expected a number");
-    if (!std::isfinite(x)) fail(&n, key, "must be finite");
-    if (!range.contains(x)) fail(&n, key, std::string("must be ") + range.text + " (got " + format(x) + ")");
-    return x;
-  }
-
-  long long integer(const toml::node& n, const std::string& key, long long lo, long long hi = INT_MAX) const {
-    const auto* i = n.as_integer();
-    const std::string expected = "expected an integer >= " + std::to_string(lo);
-    if (!i) fail(&n, key, expected);
-    const long long x = i->get();
-    if (x < lo) fail(&n, key, expected + " (got " + std::to_string(x) + ")");
-    if (x > hi) fail(&n, key, "must be <= " + std::to_string(hi) + " (got " + std::to_string(x) + ")");
-    return x;
-  }
-
-  template <std::size_t N>
-  std::array<double, N> numbers(const toml::node& n, const std::string& key) const {
-    const toml::array* a = n.as_array();
-    const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
-    if (!a || a->size() != N) fail(&n, key, expected);
-    std::array<double, N> out{};
-    for (std::size_t k = 0; k < N; ++k) {
-      const toml::node& e = *a->get(k);
-      if (!e.is_number()) fail(&e, key, expected);
-      out[k] = number(e, key);
-    }
-    return out;
-  }
-
-  Vec3 vec3(const toml::node& n, const std::string& key) const {
-    const auto a = numbers<3>(n, key);
-    return {a[0], a[1], a[2]};
-  }
-
-  // [[lo x, lo y, lo z], [hi x, hi y, hi z]] with lo < hi in every component.
-  Box box(const toml::node& n, const std::string& key) const {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 2) fail(&n, key, "expected [[lo x, lo y, lo z], [hi x, hi y, hi z]]");
-    const Box b{vec3(*a->get(0), key + "[0]"), vec3(*a->get(1), key + "[1]")};
-    if (!(b.lo.x < b.hi.x && b.lo.y < b.hi.y && b.lo.z < b.hi.z))
-      fail(&n, key, "expected lo < hi in every component");
-    return b;
-  }
-
-  std::string string(const toml::node& n, const std::string& key) const {
-    const auto* s = n.as_string();
-    if (!s) fail(&n, key, "expected a string");
-    return s->get();
-  }
-
-  // --- keys of sections; fallback = nullopt means the key is required ---
-
-  double number(const Section& s, const char* key, const Range& range,
-                std::optional<double> fallback = std::nullopt) const {
-    const toml::node* n = find(s, key, !fallback);
-    return n ? number(*n, s.name + "." + key, range) : *fallback;
-  }
-
-  long long integer(const Section& s, const char* key, long long lo,
-                    std::optional<long long> fallback = std::nullopt) const {
-    const toml::node* n = find(s, key, !fallback);
-    return n ? integer(*n, s.name + "." + key, lo) : *fallback;
-  }
-
-  Vec3 vec3(const Section& s, const char* key, std::optional<Vec3> fallback = std::nullopt) const {
-    const toml::node* n = find(s, key, !fallback);
-    return n ? vec3(*n, s.name + "." + key) : *fallback;
-  }
-
-  Box box(const Section& s, const char* key) const { return box(*find(s, key, true), s.name + "." + key); }
-
- private:
-  static std::string format(double x) {
-    std::ostringstream os;
-    os << x;
-    return os.str();
-  }
-
-  std::string file_;
-};
 
 // --- overrides ---
 
-// "section.key=value": value is TOML; the new node keeps "--set <text>" as its
-// source path, so that validation errors about it point at the override.
-void apply_override(const Reader& r, toml::table& root, const std::string& text) {
-  const std::string origin = "--set " + one_line(text);  // messages are one line
+const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render", "quick"};
+const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure"};
+
+// "section.key=value" or "array[k].key=value": value is TOML; the new node
+// keeps "<origin> <text>" as its source path (origin "--set" or "quick.set"),
+// so that validation errors about it point at the override.
+void apply_override(const Reader& r, toml::table& root, const std::string& text, const std::string& via = "--set") {
+  const std::string origin = via + " " + one_line(text);  // messages are one line
   auto bad = [&](const std::string& what) { throw InputError(r.file() + ": " + origin + ": " + what); };
 
   const auto eq = text.find('=');
@@ -249,13 +48,26 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
   const std::string lhs = trim(text.substr(0, eq));
   const auto dot = lhs.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == lhs.size()) bad("expected section.key=value");
-  const std::string section = lhs.substr(0, dot), key = trim(lhs.substr(dot + 1));
+  std::string section = lhs.substr(0, dot);
+  const std::string key = trim(lhs.substr(dot + 1));
 
-  if (section == "particle" || section == "spawn" || section == "mesh")
-    bad("[[" + section + "]] is an array of tables; --set changes only [run], [material], [wall_material], [camera] and [render]");
-  if (section != "run" && section != "material" && section != "wall_material" && section != "camera" &&
-      section != "render")
-    bad("unknown section '" + section + "'; allowed: run, material, wall_material, camera, render");
+  // "spawn[2]": an entry of an array of tables.
+  long index = -1;
+  if (const auto open = section.find('['); open != std::string::npos) {
+    char* end = nullptr;
+    const std::string digits = section.substr(open + 1);
+    index = std::strtol(digits.c_str(), &end, 10);
+    if (digits.empty() || !std::isdigit(static_cast<unsigned char>(digits[0])) || std::string(end) != "]")
+      bad("expected array[index].key=value");
+    section = section.substr(0, open);
+  }
+  const bool array = is_one_of(section, kArraySections);
+  if (array && index < 0)
+    bad("[[" + section + "]] is an array of tables; name an entry: " + section + "[0]." + key + "=...");
+  if (!array && index >= 0) bad("[" + section + "] is a table, not an array of tables");
+  if (!array && !is_one_of(section, kTableSections))
+    bad("unknown section '" + section + "'; allowed: " + join(kTableSections) + ", or " + join(kArraySections) +
+        " with an index");
 
   toml::table parsed;
   try {
@@ -265,22 +77,43 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text)
   }
   if (parsed.size() != 1 || !parsed.contains("v")) bad("expected a single TOML value after '='");
 
-  toml::node* target = root.get(section);
-  if (!target) target = &root.insert(section, toml::table{}).first->second;
-  toml::table* table = target->as_table();
+  toml::table* table = nullptr;
+  if (array) {
+    toml::array* a = root.get(section) ? root.get(section)->as_array() : nullptr;
+    const std::size_t count = a ? a->size() : 0;
+    if (static_cast<std::size_t>(index) >= count)
+      bad("the scene has " + std::to_string(count) + " [[" + section + "]] entries, no " + section + "[" +
+          std::to_string(index) + "]");
+    table = a->get(static_cast<std::size_t>(index))->as_table();
+  } else {
+    toml::node* target = root.get(section);
+    if (!target) target = &root.insert(section, toml::table{}).first->second;
+    table = target->as_table();
+  }
   if (!table) bad("'" + section + "' in the scene file is not a table");
   // Move (not copy) the node: toml++ keeps the source region only on moves.
   parsed.get("v")->visit([&](auto&& node) { table->insert_or_assign(key, std::move(node)); });
 }
 
+// [quick]: set = ["section.key=value", ...], applied by tinydem run --quick.
+void apply_quick(const Reader& r, toml::table& root) {
+  const toml::node* q = root.get("quick");
+  if (!q) throw InputError(r.file() + ": --quick: the scene has no [quick] table of overrides");
+  const toml::table* t = q->as_table();
+  if (!t) r.fail(q, "quick", "expected a table [quick]");
+  const Section s{*t, "quick"};
+  r.check_keys(s, {"set"});
+  const toml::node* set = r.find(s, "set", true);
+  const toml::array* a = set->as_array();
+  if (!a) r.fail(set, "quick.set", "expected an array of \"section.key=value\" strings");
+  std::vector<std::string> texts;
+  for (std::size_t i = 0; i < a->size(); ++i) texts.push_back(r.string(*a->get(i), "quick.set[" + std::to_string(i) + "]"));
+  for (const std::string& text : texts) apply_override(r, root, text, "quick.set");
+}
+
 // --- sections ---
 
-const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render"};
-const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh"};
 
-bool is_one_of(const std::string& s, const std::vector<std::string>& list) {
-  return std::find(list.begin(), list.end(), s) != list.end();
-}
 
 void check_sections(const Reader& r, const toml::table& root) {
   for (auto&& [k, v] : root) {
@@ -289,8 +122,8 @@ void check_sections(const Reader& r, const toml::table& root) {
       if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
     } else if (!is_one_of(key, kArraySections)) {
       r.fail(&v, key,
-             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [[particle]], "
-             "[[spawn]], [[mesh]]");
+             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [quick], "
+             "[[particle]], [[spawn]], [[mesh]], [[event]], [[measure]]");
     }
   }
 }
@@ -305,21 +138,6 @@ std::optional<Section> table_section(const Reader& r, const toml::table& root, c
   return Section{*n->as_table(), name};  // check_sections made sure it is a table
 }
 
-// The entries of an array of tables, named "<name>[<index>]".
-std::vector<Section> entries(const Reader& r, const toml::table& root, const std::string& name) {
-  std::vector<Section> out;
-  const toml::node* n = root.get(name);
-  if (!n) return out;
-  const toml::array* a = n->as_array();
-  if (!a) r.fail(n, name, "expected an array of tables [[" + name + "]]");
-  for (std::size_t i = 0; i < a->size(); ++i) {
-    const std::string label = name + "[" + std::to_string(i) + "]";
-    const toml::table* t = a->get(i)->as_table();
-    if (!t) r.fail(a->get(i), label, "expected a table");
-    out.push_back(Section{*t, label});
-  }
-  return out;
-}
 
 void check_readable(const Reader& r, const toml::node& n, const std::string& key, const std::string& path) {
   std::error_code ec;
@@ -418,8 +236,13 @@ void read_particles_file(const Reader& r, const toml::node& n, Scene& scene) {
 }
 
 SpawnSpec read_spawn(const Reader& r, const Section& s) {
-  r.check_keys(s, {"box", "count", "radius", "velocity", "rate", "seed"});
+  r.check_keys(s, {"name", "box", "count", "radius", "velocity", "rate", "seed"});
   SpawnSpec sp;
+  sp.name = "spawn" + s.name.substr(s.name.find('[') + 1, s.name.find(']') - s.name.find('[') - 1);
+  if (const toml::node* n = r.find(s, "name", false)) {
+    sp.name = r.string(*n, s.name + ".name");
+    if (sp.name.empty()) r.fail(n, s.name + ".name", "expected a non-empty name");
+  }
   sp.box = r.box(s, "box");
   sp.count = static_cast<int>(r.integer(s, "count", 1));
   const toml::node* rad = r.find(s, "radius", true);
@@ -517,14 +340,68 @@ Vec3 centroid(const std::vector<Element>& elements) {
   return pts.empty() ? sum : (1.0 / static_cast<double>(pts.size())) * sum;
 }
 
+// Adds a mesh group named name, failing on a duplicate name (at node).
+int add_group(const Reader& r, const Section& s, const toml::node* node, const std::string& name, const Vec3& centre,
+              Scene& scene) {
+  const auto dup = std::find(scene.group_names.begin(), scene.group_names.end(), name);
+  if (dup != scene.group_names.end())
+    r.fail(node ? node : &s.table, s.name + ".group",
+           "duplicate group name '" + name + "' (also mesh group " + std::to_string(dup - scene.group_names.begin()) + ")");
+  MeshGroup g;
+  g.centre = centre;
+  scene.mesh.groups.push_back(g);
+  scene.group_names.push_back(name);
+  return static_cast<int>(scene.mesh.groups.size()) - 1;
+}
+
+// The entry's `group` key (and its node), or "mesh<k>" for the next group k.
+std::pair<std::string, const toml::node*> group_name(const Reader& r, const Section& s, const Scene& scene) {
+  const toml::node* n = r.find(s, "group", false);
+  if (!n) return {"mesh" + std::to_string(scene.mesh.groups.size()), nullptr};
+  const std::string name = r.string(*n, s.name + ".group");
+  if (name.empty()) r.fail(n, s.name + ".group", "expected a non-empty name");
+  return {name, n};
+}
+
+// builder = "<name>" with the builder's keys in the same table: one group
+// per part of its output, "<group>" and "<group>.<part>".
+void read_builder_entry(const Reader& r, const Section& s, const toml::node& builder_node, Scene& scene) {
+  const std::string builder = r.string(builder_node, s.name + ".builder");
+  const auto [name, name_node] = group_name(r, s, scene);
+  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group"});
+  const std::vector<BuiltPart> parts = build(builder, args);
+  args.check_all_used(builder);
+  for (const BuiltPart& part : parts) {
+    if (part.elements.empty()) continue;
+    const int group = add_group(r, s, name_node, part.name.empty() ? name : name + "." + part.name, part.centre, scene);
+    for (Element e : part.elements) {
+      bool finite = true;
+      for (int k = 0; k < vertex_count(e.shape); ++k) finite = finite && is_finite(e.v[k]);
+      const std::string problem = finite ? geometry_problem(e) : "coordinates beyond the range of double";
+      if (!problem.empty())
+        r.fail(&builder_node, s.name + ".builder",
+               "builder '" + builder + "' made a degenerate element (" + problem + "); check its parameters");
+      e.group = group;
+      scene.mesh.elements.push_back(e);
+    }
+  }
+}
+
 void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
+  if (const toml::node* builder = r.find(s, "builder", false)) {
+    for (const char* other : {"shape", "file"})
+      if (const toml::node* n = r.find(s, other, false))
+        r.fail(n, s.name, std::string("expected one of 'shape', 'file' or 'builder', not both '") + other + "' and 'builder'");
+    read_builder_entry(r, s, *builder, scene);
+    return;
+  }
   r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group"});
   const int group = static_cast<int>(scene.mesh.groups.size());
   const double radius = r.number(s, "radius", kNonNegative, 0.0);
   const toml::node* shape = r.find(s, "shape", false);
   const toml::node* file = r.find(s, "file", false);
   if (shape && file) r.fail(file, s.name, "expected either 'shape' or 'file', not both");
-  if (!shape && !file) r.fail(&s.table, s.name, "missing key 'shape' or 'file'");
+  if (!shape && !file) r.fail(&s.table, s.name, "missing key 'shape' or 'file' (or 'builder')");
   if (shape) {
     if (const toml::node* n = r.find(s, "radii", false)) r.fail(n, s.name + ".radii", "only allowed with 'file'");
   } else if (const toml::node* n = r.find(s, "points", false)) {
@@ -533,63 +410,15 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
   std::vector<Element> elements =
       shape ? std::vector<Element>{read_shape(r, s, *shape, radius, group)} : read_mesh_entry_file(r, s, *file, radius, group);
 
-  std::string name = "mesh" + std::to_string(group);
-  const toml::node* name_node = r.find(s, "group", false);
-  if (name_node) {
-    name = r.string(*name_node, s.name + ".group");
-    if (name.empty()) r.fail(name_node, s.name + ".group", "expected a non-empty name");
-  }
-  const auto dup = std::find(scene.group_names.begin(), scene.group_names.end(), name);
-  if (dup != scene.group_names.end())
-    r.fail(name_node ? name_node : &s.table, s.name + ".group",
-           "duplicate group name '" + name + "' (also mesh[" + std::to_string(dup - scene.group_names.begin()) + "])");
-
-  MeshGroup g;
-  g.centre = centroid(elements);
-  scene.mesh.groups.push_back(g);
-  scene.group_names.push_back(name);
+  const auto [name, name_node] = group_name(r, s, scene);
+  add_group(r, s, name_node, name, centroid(elements), scene);
   scene.mesh.elements.insert(scene.mesh.elements.end(), elements.begin(), elements.end());
 }
 
 // --- [camera] and [render]: how pictures look (docs/rendering.md) ---
 
-bool boolean(const Reader& r, const Section& s, const char* key, bool fallback) {
-  const toml::node* n = r.find(s, key, false);
-  if (!n) return fallback;
-  const auto* b = n->as_boolean();
-  if (!b) r.fail(n, s.name + "." + key, "expected true or false");
-  return b->get();
-}
 
-std::string choice(const Reader& r, const Section& s, const char* key, const std::vector<std::string>& allowed,
-                   const std::string& fallback) {
-  const toml::node* n = r.find(s, key, false);
-  if (!n) return fallback;
-  const std::string value = r.string(*n, s.name + "." + key);
-  if (!is_one_of(value, allowed)) r.fail(n, s.name + "." + key, "unknown value '" + value + "'; allowed: " + join(allowed));
-  return value;
-}
 
-CameraKeys read_camera(const Reader& r, const Section& s) {
-  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
-  CameraKeys c;
-  if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
-  if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
-  if (const toml::node* n = r.find(s, "up", false)) {
-    c.up = r.vec3(s, "up");
-    if (!(norm(*c.up) > 0)) r.fail(n, "camera.up", "expected a nonzero vector");
-  }
-  c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
-  c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
-  if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
-  if (c.position && c.target) {
-    const toml::node* n = r.find(s, "position", false);
-    if (*c.position == *c.target) r.fail(n, "camera.position", "must differ from camera.target");
-    if (c.up && norm(cross(*c.position - *c.target, *c.up)) == 0)
-      r.fail(n, "camera.position", "the line of sight is parallel to camera.up");
-  }
-  return c;
-}
 
 RenderKeys read_render(const Reader& r, const Section& s) {
   r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity"});
@@ -623,6 +452,29 @@ RenderKeys read_render(const Reader& r, const Section& s) {
 
 }  // namespace
 
+namespace scene_toml {
+CameraKeys read_camera(const Reader& r, const Section& s) {
+  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
+  CameraKeys c;
+  if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
+  if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
+  if (const toml::node* n = r.find(s, "up", false)) {
+    c.up = r.vec3(s, "up");
+    if (!(norm(*c.up) > 0)) r.fail(n, s.name + ".up", "expected a nonzero vector");
+  }
+  c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
+  c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
+  if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
+  if (c.position && c.target) {
+    const toml::node* n = r.find(s, "position", false);
+    if (*c.position == *c.target) r.fail(n, s.name + ".position", "must differ from camera.target");
+    if (c.up && norm(cross(*c.position - *c.target, *c.up)) == 0)
+      r.fail(n, s.name + ".position", "the line of sight is parallel to camera.up");
+  }
+  return c;
+}
+}  // namespace scene_toml
+
 PictureKeys read_picture_keys(const std::string& path, const std::vector<std::string>& overrides) {
   const Reader r(path);
   std::error_code ec;
@@ -631,24 +483,28 @@ PictureKeys read_picture_keys(const std::string& path, const std::vector<std::st
   for (const std::string& o : overrides) apply_override(r, root, o);
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "camera" && key != "render") r.fail(&v, key, "unknown section; allowed: [camera], [render]");
-    if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
+    if (key != "camera" && key != "render" && key != "event")
+      r.fail(&v, key, "unknown section; allowed: [camera], [render], [[event]] (camera events)");
+    if (key != "event" && !v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
   }
   PictureKeys keys;
   if (auto s = table_section(r, root, "camera", false)) keys.camera = read_camera(r, *s);
   if (auto s = table_section(r, root, "render", false)) keys.render = read_render(r, *s);
+  keys.camera_events = read_camera_events(r, root);
   return keys;
 }
 
-Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides, bool quick) {
   const Reader r(path);
   toml::table root = r.parse();
+  if (quick) apply_quick(r, root);
   for (const std::string& o : overrides) apply_override(r, root, o);
   check_sections(r, root);
 
   Scene scene;
   scene.file = path;
   scene.name = fs::path(path).stem().string();
+  scene.quick = quick;
 
   const toml::node* particles_file = read_run(r, *table_section(r, root, "run", true), scene);
   scene.material = read_material(r, *table_section(r, root, "material", true));
@@ -656,10 +512,17 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
 
   for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s));
   if (particles_file) read_particles_file(r, *particles_file, scene);
-  for (const Section& s : entries(r, root, "spawn")) scene.spawns.push_back(read_spawn(r, s));
+  for (const Section& s : entries(r, root, "spawn")) {
+    scene.spawns.push_back(read_spawn(r, s));
+    for (std::size_t k = 0; k + 1 < scene.spawns.size(); ++k)
+      if (scene.spawns[k].name == scene.spawns.back().name)
+        r.fail(s.table.get("name"), s.name + ".name", "duplicate spawn name '" + scene.spawns[k].name + "'");
+  }
   for (const Section& s : entries(r, root, "mesh")) read_mesh_entry(r, s, scene);
   if (auto s = table_section(r, root, "camera", false)) scene.camera = read_camera(r, *s);
   if (auto s = table_section(r, root, "render", false)) scene.render = read_render(r, *s);
+  read_events(r, root, scene);
+  read_measures(r, root, scene);
 
   if (!scene.mesh.elements.empty()) scene.effects |= kMesh;
   if (scene.material.viscosity == 0) scene.effects &= ~kDrag;  // drag with eta = 0 would cost and do nothing
