@@ -659,10 +659,10 @@ TEST_CASE("bad OFF files name the file and the line", "[scene]") {
     check_message(input_error([&] { read_mesh_file(path, 0.1, {0.01, 0.02, 0.03}, 0); }), c.expect);
   }
   check_message(input_error([&] { read_mesh_file(tmp.path("nope.off"), 0, {}, 0); }), {"nope.off", "no such file"});
-  check_message(input_error([&] { read_mesh_file(tmp.write("mesh.obj", head), 0, {}, 0); }),
-                {"mesh.obj", "expected .off or .stl"});
+  check_message(input_error([&] { read_mesh_file(tmp.write("mesh.dae", head), 0, {}, 0); }),
+                {"mesh.dae", "expected .off, .stl, .obj or .ply", "'.dae'"});
   check_message(input_error([&] { read_mesh_file(tmp.write("noext", head), 0, {}, 0); }),
-                {"noext", "expected .off or .stl"});
+                {"noext", "expected .off, .stl, .obj or .ply"});
 }
 
 TEST_CASE("ASCII STL files", "[scene]") {
