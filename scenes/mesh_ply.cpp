@@ -94,7 +94,8 @@ Header read_header(const std::string& path, const std::string& data) {
       has_format = true;
     } else if (t[0] == "element") {
       long long n = 0;
-      if (t.size() != 3 || !parse_integer(t[2], n) || n < 0) fail(path, line, "expected 'element NAME COUNT' (COUNT >= 0)");
+      if (t.size() != 3 || !parse_integer(t[2], n) || n < 0)
+        fail(path, line, "expected 'element NAME COUNT' (COUNT >= 0)");
       h.elements.push_back({t[1], n, {}});
     } else if (t[0] == "property") {
       if (h.elements.empty()) fail(path, line, "a property before any 'element' line");

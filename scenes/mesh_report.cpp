@@ -63,10 +63,11 @@ void list(std::string& out, const char* label, const std::vector<MeshProblem>& p
   for (; k < problems.size() && lines < max_listed; ++lines) {
     const MeshProblem& p = problems[k];
     std::vector<std::size_t> faces{p.element};
-    for (++k; p.other == p.element && k < problems.size() && problems[k].kind == p.kind &&
-              problems[k].what == p.what && problems[k].other == problems[k].element && problems[k].element > faces.back();
-         ++k)
-      faces.push_back(problems[k].element);
+    auto joins = [&](const MeshProblem& q) {
+      return p.other == p.element && q.other == q.element && q.kind == p.kind && q.what == p.what &&
+             q.element > faces.back();
+    };
+    for (++k; k < problems.size() && joins(problems[k]); ++k) faces.push_back(problems[k].element);
     if (faces.size() == 1) out += "  " + format_problem(p) + "\n";
     else out += "  faces " + ranges(faces) + ": " + p.kind + ": " + p.what + "\n";
   }

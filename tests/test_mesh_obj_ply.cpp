@@ -211,7 +211,8 @@ TEST_CASE("a scene's [[mesh]] file may be OBJ or PLY", "[mesh_check][mesh_io]") 
   const std::string scene = tmp.write("s.toml",
                                       "[run]\nduration = 0.01\nframes = 2\ndomain = [[-1, -1, -1], [2, 2, 2]]\n"
                                       "[material]\ndensity = 2500\nyoung = 1e7\npoisson = 0.3\nrestitution = 0.5\n"
-                                      "[[mesh]]\nfile = \"plate.obj\"\n[[mesh]]\nfile = \"plate.ply\"\nradius = 0.01\n");
+                                      "[[mesh]]\nfile = \"plate.obj\"\n"
+                                      "[[mesh]]\nfile = \"plate.ply\"\nradius = 0.01\n");
   const Scene s = read_scene(scene);
   REQUIRE(s.mesh.elements.size() == 3);
   CHECK(s.mesh.elements[0].shape == Shape::Rectangle);
