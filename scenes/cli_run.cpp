@@ -15,6 +15,7 @@
 #include "frame_writer.hpp"
 #include "input_error.hpp"
 #include "measure.hpp"
+#include "mesh_check.hpp"
 #include "pictures.hpp"
 #include "restart_file.hpp"
 #include "simulation.hpp"
@@ -131,6 +132,33 @@ void refuse_tunnelling_step(const Simulation& sim) {
   throw InputError(sim.scene().file + ": " + text);
 }
 
+// The scene's meshes through the mesh checks (docs/mesh-check.md): an error
+// stops the run unless the [[mesh]] entry accepts its kind; warnings (thin
+// faces) are printed.
+void check_scene_mesh(const Simulation& sim) {
+  const Scene& s = sim.scene();
+  if (s.mesh.elements.empty()) return;
+  const StepEstimates& e = sim.estimates();
+  MeshCheckOptions options;
+  options.particle_radius_min = e.r_min;
+  options.step_travel = e.impact_speed * e.dt;
+  const MeshReport report = check_mesh(s.mesh.elements, s.mesh.groups.size(), options);
+  auto group_of = [&](const MeshProblem& p) { return s.mesh.elements[p.element].group; };
+  for (const MeshProblem& p : report.errors) {
+    const int g = group_of(p);
+    const std::vector<std::string>& accepted = s.group_accepts.at(g);
+    if (std::find(accepted.begin(), accepted.end(), p.kind) != accepted.end()) continue;
+    throw InputError(s.file + ": mesh group '" + s.group_names[g] + "': " + format_problem(p) +
+                     " (to run anyway, add accept = [\"" + p.kind + "\"] to its [[mesh]] entry)");
+  }
+  std::size_t shown = 0;
+  for (const MeshProblem& p : report.warnings)
+    if (shown++ < 3)
+      std::fprintf(stderr, "tinydem: warning: mesh group '%s': %s\n", s.group_names[group_of(p)].c_str(),
+                   format_problem(p).c_str());
+  if (shown > 3) std::fprintf(stderr, "tinydem: warning: %zu more mesh warnings (tinydem check-mesh lists them)\n", shown - 3);
+}
+
 }  // namespace
 
 int cli_run(const Args& args) {
@@ -146,6 +174,7 @@ int cli_run(const Args& args) {
 
   Simulation sim(scene);
   refuse_tunnelling_step(sim);
+  check_scene_mesh(sim);
   print_header(sim, out);
   std::vector<std::string> settings = a.overrides;
   if (a.quick) settings.insert(settings.begin(), "--quick");

@@ -368,7 +368,7 @@ std::pair<std::string, const toml::node*> group_name(const Reader& r, const Sect
 void read_builder_entry(const Reader& r, const Section& s, const toml::node& builder_node, Scene& scene) {
   const std::string builder = r.string(builder_node, s.name + ".builder");
   const auto [name, name_node] = group_name(r, s, scene);
-  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group"});
+  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group", "accept"});
   const std::vector<BuiltPart> parts = build(builder, args);
   args.check_all_used(builder);
   for (const BuiltPart& part : parts) {
@@ -387,7 +387,32 @@ void read_builder_entry(const Reader& r, const Section& s, const toml::node& bui
   }
 }
 
+// accept = [...]: mesh-check problems the run goes ahead with (docs/mesh-check.md).
+std::vector<std::string> read_accept(const Reader& r, const Section& s) {
+  static const std::vector<std::string> kinds = {"degenerate", "self_intersection", "orientation", "non_manifold"};
+  std::vector<std::string> out;
+  const toml::node* n = r.find(s, "accept", false);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, s.name + ".accept", "expected an array of problem kinds (" + join(kinds) + ")");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string key = s.name + ".accept[" + std::to_string(i) + "]";
+    const std::string kind = r.string(*a->get(i), key);
+    if (!is_one_of(kind, kinds)) r.fail(a->get(i), key, "unknown problem kind '" + kind + "'; allowed: " + join(kinds));
+    out.push_back(kind);
+  }
+  return out;
+}
+
+void read_mesh_elements(const Reader& r, const Section& s, Scene& scene);
+
 void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
+  const std::vector<std::string> accept = read_accept(r, s);
+  read_mesh_elements(r, s, scene);
+  scene.group_accepts.resize(scene.mesh.groups.size(), accept);
+}
+
+void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
   if (const toml::node* builder = r.find(s, "builder", false)) {
     for (const char* other : {"shape", "file"})
       if (const toml::node* n = r.find(s, other, false))
@@ -395,7 +420,7 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
     read_builder_entry(r, s, *builder, scene);
     return;
   }
-  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group"});
+  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group", "accept"});
   const int group = static_cast<int>(scene.mesh.groups.size());
   const double radius = r.number(s, "radius", kNonNegative, 0.0);
   const toml::node* shape = r.find(s, "shape", false);
