@@ -14,12 +14,18 @@ inline void advance_translation(Vec3& x, Vec3& v, const Vec3& a_ext, double gamm
   x += dt * v;
 }
 
-// q <- D(dt^2 alpha / 4) D(dt w / 2) q with the old w, then w <- w + dt alpha.
-// alpha_ext = T/I; drag adds -gamma_w w with gamma_w = 10/3 gamma_v.
+// alpha = T/I - gamma_w w, with alpha_ext = T/I and gamma_w = 10/3 gamma_v.
 template <class Fx>
-inline void advance_rotation(Quat& q, Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {
+inline Vec3 angular_acceleration(const Vec3& alpha_ext, const Vec3& w, double gamma_v) {
   Vec3 alpha = alpha_ext;
   if constexpr (Fx::drag) alpha -= (10.0 / 3.0 * gamma_v) * w;
+  return alpha;
+}
+
+// q <- D(dt^2 alpha / 4) D(dt w / 2) q with the old w, then w <- w + dt alpha.
+template <class Fx>
+inline void advance_rotation(Quat& q, Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {
+  const Vec3 alpha = angular_acceleration<Fx>(alpha_ext, w, gamma_v);
   q = renormalized(half_angle_rotation((0.25 * dt * dt) * alpha) * (half_angle_rotation(0.5 * dt * w) * q));
   w += dt * alpha;
 }

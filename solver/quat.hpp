@@ -37,14 +37,20 @@ inline Quat renormalized(const Quat& q) {
 // angles are small: below 0.01 rad the Taylor series of cos a and sin(a)/a in
 // a^2, cut after the a^8 terms, are exact to round-off (the next terms are
 // below 1e-27) and need neither sqrt nor sincos.
+constexpr double kSmallHalfAngle2 = 1e-4;  // |theta|^2 below which the series is used
+
+// The series branch of D(theta), valid for norm2(theta) < kSmallHalfAngle2.
+inline Quat half_angle_rotation_small(const Vec3& theta) {
+  const double a2 = norm2(theta);
+  const double c =
+      1 - a2 * 0.5 * (1 - a2 * (1.0 / 12) * (1 - a2 * (1.0 / 30) * (1 - a2 * (1.0 / 56) * (1 - a2 * (1.0 / 90)))));
+  const double s = 1 - a2 * (1.0 / 6) * (1 - a2 * (1.0 / 20) * (1 - a2 * (1.0 / 42) * (1 - a2 * (1.0 / 72))));
+  return {c, s * theta.x, s * theta.y, s * theta.z};
+}
+
 inline Quat half_angle_rotation(const Vec3& theta) {
   const double a2 = norm2(theta);
-  if (a2 < 1e-4) {
-    const double c =
-        1 - a2 * 0.5 * (1 - a2 * (1.0 / 12) * (1 - a2 * (1.0 / 30) * (1 - a2 * (1.0 / 56) * (1 - a2 * (1.0 / 90)))));
-    const double s = 1 - a2 * (1.0 / 6) * (1 - a2 * (1.0 / 20) * (1 - a2 * (1.0 / 42) * (1 - a2 * (1.0 / 72))));
-    return {c, s * theta.x, s * theta.y, s * theta.z};
-  }
+  if (a2 < kSmallHalfAngle2) return half_angle_rotation_small(theta);
   const double a = std::sqrt(a2);
   const double s = std::sin(a) / a;
   return {std::cos(a), s * theta.x, s * theta.y, s * theta.z};

@@ -28,6 +28,10 @@ struct WorldConfig {
   double radius_min = 0, radius_max = 0;  // radii to expect (spawns); 0 = from the particles
   int block_size = 512;         // particles per force block; fixed, so results do not depend on threads
   int sort_interval = 1000;     // steps between reorderings by cell
+  // Vectorised integrator and batched contact kernel (solver/*_lanes.hpp,
+  // contact_batch.hpp); false runs the straightforward per-particle and
+  // per-pair loops. Both give bit for bit the same results (tests check it).
+  bool batched = true;
 };
 
 struct Energies {
@@ -105,6 +109,8 @@ class World {
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   template <class Fx>
   void integrate();
+  template <class Fx>
+  void integrate_lanes();
   void move_mesh();
   void rebuild(bool sort);
   void remove_escaped();

@@ -8,6 +8,7 @@
 #include "contact.hpp"
 #include "effects.hpp"
 #include "integrator.hpp"
+#include "integrator_lanes.hpp"
 #include "mesh_contact.hpp"
 #include "world.hpp"
 
@@ -166,11 +167,82 @@ void World::integrate() {
   if (escaped) remove_escaped();
 }
 
+// The same step as integrate(), kLanes particles at a time.
+template <class Fx>
+void World::integrate_lanes() {
+  const std::int64_t n = std::int64_t(p_.size());
+  const std::int64_t chunks = (n + kLanes - 1) / kLanes;
+  const double dt = cfg_.dt;
+  const Vec3 gravity = cfg_.gravity;
+  const Box domain = cfg_.domain;
+  double moved2 = 0, speed2 = 0;
+  int escaped = 0, fast = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    IntegratorLanes s;
+    const std::size_t i0 = std::size_t(c) * kLanes;
+    const int m = int(std::min<std::int64_t>(kLanes, n - std::int64_t(i0)));
+    for (int l = 0; l < kLanes; ++l) {
+      const std::size_t i = i0 + (l < m ? l : 0);  // spare lanes repeat particle i0; their results are dropped
+      Vec3 F = p_.f[i];
+      [[maybe_unused]] Vec3 T;
+      if constexpr (Fx::rotation) T = p_.t[i];
+      for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+        const std::uint32_t slot = gather_slot_[k];
+        F -= cross_F_[slot];
+        if constexpr (Fx::rotation) T += cross_T_[slot];
+      }
+      s.x.set(l, p_.x[i]);
+      s.v.set(l, p_.v[i]);
+      s.F.set(l, F);
+      s.x_built.set(l, x_built_[i]);
+      s.inv_m[l] = p_.inv_m[i];
+      s.gamma_v[l] = 0;
+      if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
+      if constexpr (Fx::rotation) {
+        s.w.set(l, p_.w[i]);
+        s.q.set(l, p_.q[i]);
+        s.T.set(l, T);
+        s.inv_I[l] = p_.inv_I[i];
+      }
+    }
+    advance_lanes<Fx>(s, gravity, dt);
+    for (int l = 0; l < m; ++l) {
+      const std::size_t i = i0 + l;
+      p_.x[i] = s.x.get(l);
+      p_.v[i] = s.v.get(l);
+      if constexpr (Fx::rotation) {
+        if (s.large_angle[l]) {
+          advance_rotation<Fx>(p_.q[i], p_.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+        } else {
+          p_.q[i] = s.q_new.get(l);
+          p_.w[i] = s.w_new.get(l);
+        }
+      }
+      moved2 = std::max(moved2, s.moved2[l]);
+      speed2 = std::max(speed2, s.v2[l]);
+      fast += s.v2[l] * dt * dt > 0.25 * p_.R[i] * p_.R[i];
+      if (!domain.contains(p_.x[i])) {
+        escaped_[i] = 1;
+        ++escaped;
+      }
+    }
+  }
+  moved_ = std::sqrt(moved2);
+  max_speed_ = std::sqrt(speed2);
+  if (fast) ++tunnelling_steps_;
+  if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
+  if (escaped) remove_escaped();
+}
+
 template <unsigned E>
 void World::step_impl() {
   using Fx = Effects<E>;
   compute_forces<Fx>();
-  integrate<Fx>();
+  if (cfg_.batched)
+    integrate_lanes<Fx>();
+  else
+    integrate<Fx>();
   if constexpr (Fx::mesh) move_mesh();
   time_ += cfg_.dt;
   ++step_count_;
