@@ -35,6 +35,9 @@ file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
 add_library(tinydem_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(tinydem_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)
+# sqrt without the errno check, so that the batched contact kernel vectorises.
+# The solver never reads errno; sqrt is correctly rounded either way.
+target_compile_options(tinydem_solver PRIVATE -fno-math-errno)
 
 # render/: offscreen frames with OSMesa (never libGL), GLM, stb. Reads solver state only.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)

@@ -1,31 +1,147 @@
 // The settling benchmark of the performance issue: spheres on a loose simple
 // cubic lattice in a closed box of six walls, settling, then resting.
-//   bench_settle [nx ny nz] [steps] [effects: all|no-rolling|...]
-// Prints million particle-steps per second for the settling and bed phases.
+//   bench_settle [nx ny nz] [steps] [options]
+//     --effects LIST    comma-separated effects (default rotation,sliding,rolling,mesh;
+//                       "all" = every effect, drag with water's viscosity)
+//     --poly RMIN RMAX  radii from RMIN to RMAX (m) instead of 5 mm, lattice spacing 2.1 RMAX
+//     --plain           the straightforward per-pair and per-particle loops (WorldConfig::batched = false)
+//     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the lattice)
+//                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
+// Prints one line of key value pairs: particles, threads, million
+// particle-steps per second of the settling and bed phases, rebuilds, the
+// peak resident set (bytes, getrusage) and a hash of the final state (x, v,
+// w, q bits), which is equal between runs exactly when the results are.
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include "solver/world.hpp"
 
 using namespace tinydem;
 
 namespace {
+
 Element rect(const Vec3& v0, const Vec3& v1, const Vec3& v3) {
   Element e;
   e.shape = Shape::Rectangle;
   e.v = {v0, v1, v1 + (v3 - v0), v3};
   return e;
 }
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr, "bench_settle: %s\nusage: bench_settle [nx ny nz] [steps] [--effects LIST] [--poly RMIN RMAX] "
+                       "[--plain] [--liggghts DIR]\n", why);
+  std::exit(2);
+}
+
+unsigned parse_effects(const std::string& list) {
+  if (list == "all") return kAllEffects;
+  unsigned e = 0;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', pos), list.size());
+    const std::string name = list.substr(pos, comma - pos);
+    const unsigned bit = effect_from_name(name);
+    if (!bit) usage(("unknown effect '" + name + "'").c_str());
+    e |= bit;
+    pos = comma + 1;
+  }
+  return e;
+}
+
+// Radii between r_min and r_max by a golden-ratio sequence over the lattice
+// index: spread evenly, the same in every run and in the LIGGGHTS data file.
+double radius_of(std::size_t index, double r_min, double r_max) {
+  const double phi = 0.6180339887498949;
+  const double u = std::fmod(double(index) * phi, 1.0);
+  return r_min + (r_max - r_min) * u;
+}
+
+std::uint64_t hash_state(const Particles& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  mix(p.x.data(), p.x.size() * sizeof(Vec3));
+  mix(p.v.data(), p.v.size() * sizeof(Vec3));
+  mix(p.w.data(), p.w.size() * sizeof(Vec3));
+  mix(p.q.data(), p.q.size() * sizeof(Quat));
+  mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
+  return h;
+}
+
+void write_stl(const std::string& path, const Mesh& mesh) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) usage(("cannot write " + path).c_str());
+  std::fprintf(f, "solid box\n");
+  for (const Element& e : mesh.elements) {
+    const Vec3 n = face_normal(e);
+    const int tri[2][3] = {{0, 1, 2}, {0, 2, 3}};
+    for (const auto& t : tri) {
+      std::fprintf(f, " facet normal %.17g %.17g %.17g\n  outer loop\n", n.x, n.y, n.z);
+      for (int k : t) std::fprintf(f, "   vertex %.17g %.17g %.17g\n", e.v[k].x, e.v[k].y, e.v[k].z);
+      std::fprintf(f, "  endloop\n endfacet\n");
+    }
+  }
+  std::fprintf(f, "endsolid box\n");
+  std::fclose(f);
+}
+
+// LIGGGHTS read_data, atom_style granular: id type diameter density x y z.
+void write_atoms(const std::string& path, const Particles& p, const Box& domain, double density) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) usage(("cannot write " + path).c_str());
+  std::fprintf(f, "tinydem bench_settle lattice\n\n%zu atoms\n1 atom types\n\n", p.size());
+  std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", domain.lo.x,
+               domain.hi.x, domain.lo.y, domain.hi.y, domain.lo.z, domain.hi.z);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", i + 1, 2 * p.R[i], density, p.x[i].x, p.x[i].y,
+                 p.x[i].z);
+  std::fclose(f);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int nx = argc > 3 ? std::atoi(argv[1]) : 20, ny = argc > 3 ? std::atoi(argv[2]) : 20,
-            nz = argc > 3 ? std::atoi(argv[3]) : 25;
-  const int steps = argc > 4 ? std::atoi(argv[4]) : 5000;
-  const double R = 0.005, spacing = 0.012;
+  std::vector<std::string> pos;
+  unsigned effects = kRotation | kSliding | kRolling | kMesh;
+  double r_min = 0.005, r_max = 0.005;
+  bool batched = true;
+  std::string liggghts_dir;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--effects" && a + 1 < argc) {
+      effects = parse_effects(argv[++a]);
+    } else if (arg == "--poly" && a + 2 < argc) {
+      r_min = std::atof(argv[++a]);
+      r_max = std::atof(argv[++a]);
+      if (!(r_min > 0 && r_max >= r_min)) usage("--poly needs 0 < RMIN <= RMAX");
+    } else if (arg == "--plain") {
+      batched = false;
+    } else if (arg == "--liggghts" && a + 1 < argc) {
+      liggghts_dir = argv[++a];
+    } else if (!arg.empty() && arg[0] != '-') {
+      pos.push_back(arg);
+    } else {
+      usage(("unknown option " + arg).c_str());
+    }
+  }
+  if (pos.size() != 0 && pos.size() != 3 && pos.size() != 4) usage("give nx ny nz, optionally steps");
+  const int nx = pos.size() >= 3 ? std::atoi(pos[0].c_str()) : 20, ny = pos.size() >= 3 ? std::atoi(pos[1].c_str()) : 20,
+            nz = pos.size() >= 3 ? std::atoi(pos[2].c_str()) : 25;
+  const int steps = pos.size() == 4 ? std::atoi(pos[3].c_str()) : 5000;
+  if (nx < 1 || ny < 1 || nz < 1 || steps < 1) usage("nx, ny, nz and steps must be positive");
+
+  const double spacing = r_max == r_min ? 0.012 : 2.1 * r_max;  // 12 mm for the issue's 5 mm spheres
   WorldConfig c;
   c.material.density = 1000;
   c.material.young = 1e6;
@@ -33,10 +149,13 @@ int main(int argc, char** argv) {
   c.material.restitution = 0.5;
   c.material.sliding_friction = 0.3;
   c.material.rolling_friction = 0.3;
+  c.material.twisting_friction = 0.2;
+  if (effects & kDrag) c.material.viscosity = 1e-3;  // water
   c.wall = c.material;
   c.wall.young = std::numeric_limits<double>::infinity();
   c.dt = 1.5e-4;
-  c.effects = kRotation | kSliding | kRolling | kMesh;
+  c.effects = effects;
+  c.batched = batched;
   if (const char* skin = std::getenv("SKIN")) c.skin = std::atof(skin);
   const Vec3 hi{nx * spacing, ny * spacing, nz * spacing * 1.05};
   c.domain = {{-0.01, -0.01, -0.01}, hi + Vec3{0.01, 0.01, 0.01}};
@@ -50,10 +169,17 @@ int main(int argc, char** argv) {
   mesh.elements.push_back(rect(o, {0, 0, hi.z}, {hi.x, 0, 0}));
   mesh.elements.push_back(rect({0, hi.y, 0}, {hi.x, hi.y, 0}, {0, hi.y, hi.z}));
   World w(c, mesh);
+  std::size_t index = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing}, R);
+        w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
+                       radius_of(index++, r_min, r_max));
+  if (!liggghts_dir.empty()) {
+    write_stl(liggghts_dir + "/box.stl", mesh);
+    write_atoms(liggghts_dir + "/atoms.data", w.particles(), c.domain, c.material.density);
+  }
+
   const double n = double(w.particles().size());
   auto time = [&](int s) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -62,14 +188,15 @@ int main(int argc, char** argv) {
   };
   const double t_settle = time(steps);
   const std::int64_t rebuilds_settle = w.rebuilds();
-  const Energies settled = w.energies();
   const double t_bed = time(steps);
   const Energies rested = w.energies();
-  std::printf("kinetic energy after settling %.4g J, after the bed phase %.4g J; %zu particles left, %zu removed\n",
-              settled.kinetic + settled.rotational, rested.kinetic + rested.rotational, w.particles().size(),
-              w.removed());
-  std::printf("particles %.0f threads %d  settling %.2f Mps/s  bed %.2f Mps/s  rebuilds %lld + %lld  pairs %zu\n", n,
-              omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
-              (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count());
+  rusage usage_now{};
+  getrusage(RUSAGE_SELF, &usage_now);
+  std::printf("particles %.0f threads %d settle %.3f bed %.3f rebuilds %lld+%lld pairs %zu contacts %zu "
+              "removed %zu kinetic %.4g rss %ld hash %016llx\n",
+              n, omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
+              (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count(),
+              rested.contacts, w.removed(), rested.kinetic + rested.rotational, usage_now.ru_maxrss * 1024L,
+              (unsigned long long)hash_state(w.particles()));
   return 0;
 }

@@ -3,6 +3,7 @@
 // fed plain structs, templated on the effect set: an effect that is off has
 // none of its arithmetic and none of its history traffic.
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "effects.hpp"
@@ -36,15 +37,19 @@ struct ContactResult {
   Vec3 T_j;
 };
 
+// The helpers below compute every candidate result and then select one, with
+// no branch around the arithmetic: the batched kernel (contact_batch.hpp)
+// runs them in a loop the compiler vectorises. Values that are not selected
+// (a 0/0 among them) are dropped.
+
 // Step 1 of section 6: turn a spring into the current tangent plane, keeping
 // its length. A spring that has become parallel to n (or is zero) is zeroed.
 inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
   const double len2 = norm2(u);
-  if (len2 == 0.0) return u;
   const Vec3 t = u - dot(u, n) * n;
   const double t2 = norm2(t);
-  if (t2 == 0.0) return {};
-  return std::sqrt(len2 / t2) * t;
+  const Vec3 turned = std::sqrt(len2 / t2) * t;
+  return select(len2 == 0.0, u, select(t2 == 0.0, Vec3{}, turned));
 }
 
 // Coulomb limit on a trial friction force f with spring u, stiffness k and
@@ -56,11 +61,22 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
 // there the spring is left empty instead, and the dashpot carries the force.
 inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
   const double f2 = norm2(f);
-  if (f2 > limit * limit) {
-    f = (limit / std::sqrt(f2)) * f;
-    const Vec3 spring_force = f + c * vel;  // = -k u
-    u = dot(spring_force, f) > 0 ? (-1.0 / k) * spring_force : Vec3{};
-  }
+  const Vec3 f_slip = (limit / std::sqrt(f2)) * f;
+  const Vec3 spring_force = f_slip + c * vel;  // = -k u
+  const Vec3 u_slip = select(dot(spring_force, f_slip) > 0, (-1.0 / k) * spring_force, Vec3{});
+  const bool slips = f2 > limit * limit;
+  f = select(slips, f_slip, f);
+  u = select(slips, u_slip, u);
+}
+
+// The same for the scalar twisting spring.
+inline void coulomb_limit(double& f, double& u, double limit, double k, double c, double vel) {
+  const double f_slip = std::copysign(limit, f);
+  const double spring_force = f_slip + c * vel;
+  const double u_slip = spring_force * f_slip > 0 ? -spring_force / k : 0.0;
+  const bool slips = std::fabs(f) > limit;
+  f = slips ? f_slip : f;
+  u = slips ? u_slip : u;
 }
 
 // dv = v_i - v_j (for a wall, v_j is its surface velocity at the contact);
@@ -90,11 +106,11 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
 
   if constexpr (Fx::sliding) {
     const Vec3 v_s = v - v_n * n;
-    Vec3& u_s = *springs.u_s;
-    u_s = rotate_into_tangent_plane(u_s, n);
+    Vec3 u_s = rotate_into_tangent_plane(*springs.u_s, n);
     u_s += dt * v_s;
     Vec3 F_s = -k_s * u_s - c_s * v_s;
     coulomb_limit(F_s, u_s, law.mu_s * F_n_abs, k_s, c_s, v_s);
+    *springs.u_s = u_s;
     out.F += F_s;
     if constexpr (Fx::rotation) {
       const Vec3 t = cross(F_s, n);  // T_s = r_i F_s x n on i, r_j F_s x n on j
@@ -107,26 +123,21 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
     const Vec3 w_rel = w_i - w_j;
     if constexpr (Fx::rolling) {
       const Vec3 v_r = g.R_roll * cross(w_rel, n);
-      Vec3& u_r = *springs.u_r;
-      u_r = rotate_into_tangent_plane(u_r, n);
+      Vec3 u_r = rotate_into_tangent_plane(*springs.u_r, n);
       u_r += dt * v_r;
       Vec3 F_r = -k_n * u_r - c_n * v_r;  // k_r = k_n, c_r = c_n
       coulomb_limit(F_r, u_r, law.mu_r * F_n_abs, k_n, c_n, v_r);
+      *springs.u_r = u_r;
       const Vec3 T_r = g.R_eff * cross(n, F_r);
       out.T_i += T_r;
       out.T_j -= T_r;
     }
     if constexpr (Fx::twisting) {
       const double v_t = g.R_eff * dot(w_rel, n);
-      double& u_t = *springs.u_t;
-      u_t += dt * v_t;
+      double u_t = *springs.u_t + dt * v_t;
       double F_t = -k_s * u_t - c_s * v_t;  // k_t = k_s, c_t = c_s
-      const double limit = law.mu_t * F_n_abs;
-      if (std::fabs(F_t) > limit) {
-        F_t = std::copysign(limit, F_t);
-        const double spring_force = F_t + c_s * v_t;  // the same rule as coulomb_limit
-        u_t = spring_force * F_t > 0 ? -spring_force / k_s : 0.0;
-      }
+      coulomb_limit(F_t, u_t, law.mu_t * F_n_abs, k_s, c_s, v_t);
+      *springs.u_t = u_t;
       const Vec3 T_t = (g.R_eff * F_t) * n;
       out.T_i += T_t;
       out.T_j -= T_t;
@@ -147,18 +158,34 @@ inline double contact_elastic_energy(const ContactGeometry& g, const ContactLaw&
 // Geometry of particle i against a body at c with radius R_j (a particle
 // centre, or the closest point of a mesh element). Returns false when they
 // do not touch. Coincident centres get the normal fallback_n (never NaN).
+// For d = x_i - c with dist2 = |d|^2 < (R_i + R_j)^2: n, delta and the lever arms.
+inline void touching_geometry(const Vec3& d, double dist2, double R_i, double R_j, const Vec3& fallback_n,
+                              ContactGeometry& g) {
+  const double dist = std::sqrt(dist2);
+  const Vec3 n = (1.0 / dist) * d;
+  g.n = select(dist > 0, n, fallback_n);
+  g.delta = (R_i + R_j) - dist;
+  g.r_i = R_i - 0.5 * g.delta;
+  g.r_j = R_j - 0.5 * g.delta;
+}
+
 inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& fallback_n,
                              ContactGeometry& g) {
   const Vec3 d = x_i - c;
   const double reach = R_i + R_j;
   const double dist2 = norm2(d);
   if (dist2 >= reach * reach) return false;
-  const double dist = std::sqrt(dist2);
-  g.n = dist > 0 ? (1.0 / dist) * d : fallback_n;
-  g.delta = reach - dist;
-  g.r_i = R_i - 0.5 * g.delta;
-  g.r_j = R_j - 0.5 * g.delta;
+  touching_geometry(d, dist2, R_i, R_j, fallback_n, g);
   return true;
+}
+
+// R*, R_roll and m* of two particles in contact (spec section 3).
+inline void particle_pair_geometry(double R_i, double R_j, double inv_m_i, double inv_m_j, ContactGeometry& g) {
+  g.R_eff = R_i * R_j / (R_i + R_j);
+  const double arms = g.r_i + g.r_j;
+  const double R_roll = g.r_i * g.r_j / arms;
+  g.R_roll = arms > 0 ? std::max(0.0, R_roll) : 0.0;
+  g.m_eff = 1.0 / (inv_m_i + inv_m_j);
 }
 
 }  // namespace tinydem

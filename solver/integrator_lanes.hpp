@@ -7,37 +7,26 @@
 // caller redoes them with advance_rotation.
 #pragma once
 #include "integrator.hpp"
+#include "lanes.hpp"
 
 namespace tinydem {
 
 constexpr int kLanes = 8;
 
-struct Lanes3 {
-  double x[kLanes], y[kLanes], z[kLanes];
-  Vec3 get(int l) const { return {x[l], y[l], z[l]}; }
-  void set(int l, const Vec3& a) { x[l] = a.x, y[l] = a.y, z[l] = a.z; }
-};
-
-struct LanesQuat {
-  double w[kLanes], x[kLanes], y[kLanes], z[kLanes];
-  Quat get(int l) const { return {w[l], x[l], y[l], z[l]}; }
-  void set(int l, const Quat& a) { w[l] = a.w, x[l] = a.x, y[l] = a.y, z[l] = a.z; }
-};
-
 struct IntegratorLanes {
   // in: state, summed force and torque, positions at the last list build
-  Lanes3 x, v, w, F, T, x_built;
-  LanesQuat q;
+  Lanes3<kLanes> x, v, w, F, T, x_built;
+  LanesQuat<kLanes> q;
   double inv_m[kLanes], inv_I[kLanes], gamma_v[kLanes];
   // out: the new state (x and v in place), |x - x_built|^2, |v|^2
-  Lanes3 w_new;
-  LanesQuat q_new;
+  Lanes3<kLanes> w_new;
+  LanesQuat<kLanes> q_new;
   double moved2[kLanes], v2[kLanes];
   long long large_angle[kLanes];  // nonzero: q_new and w_new of this lane are to be redone by advance_rotation
 };
 
 template <class Fx>
-inline void advance_lanes(IntegratorLanes& s, const Vec3& gravity, double dt) {
+[[gnu::flatten]] inline void advance_lanes(IntegratorLanes& s, const Vec3& gravity, double dt) {
   for (int l = 0; l < kLanes; ++l) {
     Vec3 x = s.x.get(l), v = s.v.get(l);
     advance_translation<Fx>(x, v, s.F.get(l) * s.inv_m[l] + gravity, s.gamma_v[l], dt);

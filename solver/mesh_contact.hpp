@@ -30,7 +30,12 @@ struct MeshTouch {
 // Geometry of particle (x, R) against element e; false when they do not touch.
 inline bool mesh_touch(const Vec3& x, double R, const Element& e, MeshTouch& t) {
   t.c = closest_point(e, x);
-  return contact_geometry(x, R, t.c, e.radius, face_normal(e), t.g);
+  const Vec3 d = x - t.c;
+  const double reach = R + e.radius, dist2 = norm2(d);
+  if (dist2 >= reach * reach) return false;
+  // The face normal stands in for n only at dist = 0: not computed otherwise.
+  touching_geometry(d, dist2, R, e.radius, dist2 > 0 ? Vec3{0, 0, 1} : face_normal(e), t.g);
+  return true;
 }
 
 // Sets covered_by on the ghosts among t[0..n) and returns how many touches

@@ -106,6 +106,8 @@ class World {
   template <class Fx>
   void compute_forces();
   template <class Fx>
+  void compute_forces_batched();
+  template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   template <class Fx>
   void integrate();

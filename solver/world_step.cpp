@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "contact.hpp"
+#include "contact_batch.hpp"
 #include "effects.hpp"
 #include "integrator.hpp"
 #include "integrator_lanes.hpp"
@@ -40,11 +41,7 @@ void World::compute_forces() {
         ContactGeometry g;
         ContactResult res;
         if (contact_geometry(x_i, R_i, p_.x[j], p_.R[j], fallback_n, g)) {
-          const double R_j = p_.R[j];
-          g.R_eff = R_i * R_j / (R_i + R_j);
-          const double dist = g.r_i + g.r_j;
-          g.R_roll = dist > 0 ? std::max(0.0, g.r_i * g.r_j / dist) : 0.0;
-          g.m_eff = 1.0 / (p_.inv_m[i] + p_.inv_m[j]);
+          particle_pair_geometry(R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], g);
           ContactSprings springs;
           if constexpr (Fx::sliding) springs.u_s = &pairs_.u_s[k];
           if constexpr (Fx::rolling) springs.u_r = &pairs_.u_r[k];
@@ -66,6 +63,90 @@ void World::compute_forces() {
       }
       if constexpr (Fx::mesh) mesh_forces<Fx>(i, f[i], t[i]);
     }
+  }
+}
+
+// The same forces as compute_forces(), the touching pairs of each block
+// gathered into batches for the vectorised kernel (contact_batch.hpp) and
+// their results added in pair order: the sums are those of compute_forces.
+template <class Fx>
+void World::compute_forces_batched() {
+  const std::size_t n = p_.size();
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
+  const double dt = cfg_.dt;
+  Vec3* const f = p_.f.data();
+  Vec3* const t = p_.t.data();
+
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    for (std::size_t i = lo; i < hi; ++i) {
+      f[i] = {};
+      if constexpr (Fx::rotation) t[i] = {};
+    }
+    PairBatch batch;
+    auto run_batch = [&] {
+      contact_forces<Fx>(batch, law_pp_, dt);
+      for (int l = 0; l < batch.count; ++l) {
+        const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
+        const Vec3 F = batch.F.get(l);
+        f[i] += F;
+        if constexpr (Fx::rotation) t[i] += batch.T_i.get(l);
+        if (s == kNoIndex) {
+          f[j] -= F;
+          if constexpr (Fx::rotation) t[j] += batch.T_j.get(l);
+        } else {
+          cross_F_[s] = F;
+          if constexpr (Fx::rotation) cross_T_[s] = batch.T_j.get(l);
+        }
+        if constexpr (Fx::sliding) pairs_.u_s[k] = batch.u_s.get(l);
+        if constexpr (Fx::rolling) pairs_.u_r[k] = batch.u_r.get(l);
+        if constexpr (Fx::twisting) pairs_.u_t[k] = batch.u_t[l];
+      }
+      batch.count = 0;
+    };
+    std::uint32_t slot = cross_start_[b];
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 x_i = p_.x[i];
+      const double R_i = p_.R[i];
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+        const std::uint32_t j = pairs_.other[k];
+        const std::uint32_t s = j < hi ? kNoIndex : slot++;
+        const Vec3 d = x_i - p_.x[j];
+        const double reach = R_i + p_.R[j], dist2 = norm2(d);
+        if (dist2 >= reach * reach) {  // within the skin, not touching
+          pairs_.erase_history(k);
+          if (s != kNoIndex) {
+            cross_F_[s] = {};
+            if constexpr (Fx::rotation) cross_T_[s] = {};
+          }
+          continue;
+        }
+        const int l = batch.count++;
+        batch.k[l] = k;
+        batch.i[l] = std::uint32_t(i);
+        batch.j[l] = j;
+        batch.slot[l] = s;
+        batch.d.set(l, d);
+        batch.dist2[l] = dist2;
+        batch.R_i[l] = R_i;
+        batch.R_j[l] = p_.R[j];
+        batch.inv_m_i[l] = p_.inv_m[i];
+        batch.inv_m_j[l] = p_.inv_m[j];
+        batch.dv.set(l, p_.v[i] - p_.v[j]);
+        if constexpr (Fx::rotation) batch.w_i.set(l, p_.w[i]), batch.w_j.set(l, p_.w[j]);
+        if constexpr (Fx::sliding) batch.u_s.set(l, pairs_.u_s[k]);
+        if constexpr (Fx::rolling) batch.u_r.set(l, pairs_.u_r[k]);
+        if constexpr (Fx::twisting) batch.u_t[l] = pairs_.u_t[k];
+        if (batch.count == kBatch) run_batch();
+      }
+    }
+    run_batch();
+    // Mesh forces come last in each particle's sum, as in compute_forces:
+    // no pair after particle i's own row adds to f[i].
+    if constexpr (Fx::mesh)
+      for (std::size_t i = lo; i < hi; ++i) mesh_forces<Fx>(i, f[i], t[i]);
   }
 }
 
@@ -238,11 +319,13 @@ void World::integrate_lanes() {
 template <unsigned E>
 void World::step_impl() {
   using Fx = Effects<E>;
-  compute_forces<Fx>();
-  if (cfg_.batched)
+  if (cfg_.batched) {
+    compute_forces_batched<Fx>();
     integrate_lanes<Fx>();
-  else
+  } else {
+    compute_forces<Fx>();
     integrate<Fx>();
+  }
   if constexpr (Fx::mesh) move_mesh();
   time_ += cfg_.dt;
   ++step_count_;
