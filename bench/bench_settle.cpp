@@ -4,6 +4,7 @@
 //     --effects LIST    comma-separated effects (default rotation,sliding,rolling,mesh;
 //                       "all" = every effect, drag with water's viscosity)
 //     --poly RMIN RMAX  radii from RMIN to RMAX (m) instead of 5 mm, lattice spacing 2.1 RMAX
+//     --dt SECONDS      the time step (default 1.5e-4 s)
 //     --plain           the straightforward per-pair and per-particle loops (WorldConfig::batched = false)
 //     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the lattice)
 //                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
@@ -38,7 +39,7 @@ Element rect(const Vec3& v0, const Vec3& v1, const Vec3& v3) {
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "bench_settle: %s\nusage: bench_settle [nx ny nz] [steps] [--effects LIST] [--poly RMIN RMAX] "
-                       "[--plain] [--liggghts DIR]\n", why);
+                       "[--dt S] [--plain] [--liggghts DIR]\n", why);
   std::exit(2);
 }
 
@@ -116,6 +117,7 @@ int main(int argc, char** argv) {
   unsigned effects = kRotation | kSliding | kRolling | kMesh;
   double r_min = 0.005, r_max = 0.005;
   bool batched = true;
+  double dt = 1.5e-4;
   std::string liggghts_dir;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -125,6 +127,9 @@ int main(int argc, char** argv) {
       r_min = std::atof(argv[++a]);
       r_max = std::atof(argv[++a]);
       if (!(r_min > 0 && r_max >= r_min)) usage("--poly needs 0 < RMIN <= RMAX");
+    } else if (arg == "--dt" && a + 1 < argc) {
+      dt = std::atof(argv[++a]);
+      if (!(dt > 0)) usage("--dt needs a positive step");
     } else if (arg == "--plain") {
       batched = false;
     } else if (arg == "--liggghts" && a + 1 < argc) {
@@ -153,7 +158,7 @@ int main(int argc, char** argv) {
   if (effects & kDrag) c.material.viscosity = 1e-3;  // water
   c.wall = c.material;
   c.wall.young = std::numeric_limits<double>::infinity();
-  c.dt = 1.5e-4;
+  c.dt = dt;
   c.effects = effects;
   c.batched = batched;
   if (const char* skin = std::getenv("SKIN")) c.skin = std::atof(skin);
@@ -175,9 +180,15 @@ int main(int argc, char** argv) {
       for (int i = 0; i < nx; ++i)
         w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
                        radius_of(index++, r_min, r_max));
+  w.prepare();  // the first list build (and the skin) before the clock starts
   if (!liggghts_dir.empty()) {
     write_stl(liggghts_dir + "/box.stl", mesh);
     write_atoms(liggghts_dir + "/atoms.data", w.particles(), c.domain, c.material.density);
+    FILE* f = std::fopen((liggghts_dir + "/box.in").c_str(), "w");
+    if (!f) usage("cannot write box.in");
+    std::fprintf(f, "variable lx equal %.17g\nvariable ly equal %.17g\nvariable lz equal %.17g\n"
+                    "variable skin equal %.17g\n", hi.x, hi.y, hi.z, w.skin());
+    std::fclose(f);
   }
 
   const double n = double(w.particles().size());

@@ -18,6 +18,18 @@ World::World(const WorldConfig& config, Mesh mesh) : cfg_(config), mesh_(std::mo
   law_pp_ = make_contact_law(cfg_.material, cfg_.material);
   law_pw_ = make_contact_law(cfg_.material, cfg_.wall);
   drag_coeff_ = 6.0 * M_PI * cfg_.material.viscosity;
+  update_face_normals();
+}
+
+void World::update_face_normals() {
+  face_n_.resize(mesh_.elements.size());
+  for (std::size_t k = 0; k < mesh_.elements.size(); ++k) {
+    const Element& e = mesh_.elements[k];
+    const Vec3 c = cross(e.v[1] - e.v[0], e.v[2] - e.v[0]);
+    const double l = norm(c);
+    const bool face = e.shape == Shape::Triangle || e.shape == Shape::Rectangle;
+    face_n_[k] = face && l > 0 ? (1.0 / l) * c : Vec3{};
+  }
 }
 
 std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const Vec3& w, const Quat& q,
@@ -91,6 +103,7 @@ void World::move_mesh() {
     for (int k = 0; k < vertex_count(e.shape); ++k)
       e.v[k] = g.centre + rotate(turn[e.group], e.v[k] - old_centre[e.group]);
   }
+  update_face_normals();
   // A rigid motion moves every point of a convex element no more than its
   // farthest-moved vertex: checking vertices bounds the whole mesh.
   if (mesh_built_.size() != mesh_.elements.size()) return;  // no mesh lists to keep valid
@@ -200,9 +213,11 @@ void World::build_blocks() {
   gather_start_.assign(n + 1, 0);
   for (std::uint32_t j : target) ++gather_start_[j + 1];
   for (std::size_t j = 0; j < n; ++j) gather_start_[j + 1] += gather_start_[j];
-  gather_slot_.resize(target.size());
+  // Slots are stored by receiving particle, in slot order for each: the
+  // gather then reads them in sequence, and adds them in slot order.
+  slot_place_.resize(target.size());
   std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
-  for (std::size_t s = 0; s < target.size(); ++s) gather_slot_[fill[target[s]]++] = static_cast<std::uint32_t>(s);
+  for (std::size_t s = 0; s < target.size(); ++s) slot_place_[s] = fill[target[s]]++;
   cross_F_.assign(target.size(), Vec3{});
   cross_T_.assign((cfg_.effects & kRotation) ? target.size() : 0, Vec3{});
 }

@@ -114,6 +114,7 @@ class World {
   template <class Fx>
   void integrate_lanes();
   void move_mesh();
+  void update_face_normals();
   void rebuild(bool sort);
   void remove_escaped();
   void build_blocks();
@@ -130,14 +131,15 @@ class World {
   PairList pairs_, mesh_pairs_;
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
+  std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
   bool need_rebuild_ = true, mesh_dirty_ = true;
   double binned_r_max_ = 0;
 
   // Fixed force blocks: pairs whose j lies past i's block leave their
   // reaction in a slot, gathered per particle in slot order after the loop.
   std::vector<std::uint32_t> cross_start_;    // per block, first slot
-  std::vector<std::uint32_t> gather_start_;   // per particle, its slots [gather_start_[j], gather_start_[j+1])
-  std::vector<std::uint32_t> gather_slot_;
+  std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
+  std::vector<std::uint32_t> gather_start_;   // particle j's slots are at places [gather_start_[j], gather_start_[j+1])
   std::vector<Vec3> cross_F_, cross_T_;
 
   std::vector<std::uint8_t> escaped_;

@@ -57,6 +57,7 @@ void World::restore(const WorldState& s) {
   need_rebuild_ = s.need_rebuild;
   mesh_dirty_ = s.mesh_dirty;
   escaped_.assign(p_.size(), 0);
+  update_face_normals();
 
   // What the last rebuild derived from x_built and mesh_built.
   const std::size_t n_built = x_built_.size();

@@ -56,8 +56,8 @@ void World::compute_forces() {
           f[j] -= res.F;
           if constexpr (Fx::rotation) t[j] += res.T_j;
         } else {
-          cross_F_[slot] = res.F;
-          if constexpr (Fx::rotation) cross_T_[slot] = res.T_j;
+          cross_F_[slot_place_[slot]] = res.F;
+          if constexpr (Fx::rotation) cross_T_[slot_place_[slot]] = res.T_j;
           ++slot;
         }
       }
@@ -112,7 +112,7 @@ void World::compute_forces_batched() {
       const double R_i = p_.R[i];
       for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
         const std::uint32_t j = pairs_.other[k];
-        const std::uint32_t s = j < hi ? kNoIndex : slot++;
+        const std::uint32_t s = j < hi ? kNoIndex : slot_place_[slot++];
         const Vec3 d = x_i - p_.x[j];
         const double reach = R_i + p_.R[j], dist2 = norm2(d);
         if (dist2 >= reach * reach) {  // within the skin, not touching
@@ -167,8 +167,12 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   const double R_i = p_.R[i];
   for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
     const std::uint32_t e = mesh_pairs_.other[k];
+    const Element& el = mesh_.elements[e];
+    // The distance to a face's plane bounds the distance to the face: well
+    // beyond reach (the margin dwarfs round-off), mesh_touch would say no.
+    const bool far = std::fabs(dot(x_i - el.v[0], face_n_[e])) > 1.000001 * (R_i + el.radius);
     MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
-    if (n == kMaxTouches || !mesh_touch(x_i, R_i, mesh_.elements[e], t)) {
+    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, el, t)) {
       mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
       continue;
     }
@@ -224,9 +228,8 @@ void World::integrate() {
     [[maybe_unused]] Vec3 T;
     if constexpr (Fx::rotation) T = p_.t[i];
     for (std::uint32_t s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
-      const std::uint32_t slot = gather_slot_[s];
-      F -= cross_F_[slot];
-      if constexpr (Fx::rotation) T += cross_T_[slot];
+      F -= cross_F_[s];
+      if constexpr (Fx::rotation) T += cross_T_[s];
     }
     double gamma_v = 0;
     if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];  // = 9 eta / (2 rho R^2)
@@ -269,9 +272,8 @@ void World::integrate_lanes() {
       [[maybe_unused]] Vec3 T;
       if constexpr (Fx::rotation) T = p_.t[i];
       for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-        const std::uint32_t slot = gather_slot_[k];
-        F -= cross_F_[slot];
-        if constexpr (Fx::rotation) T += cross_T_[slot];
+        F -= cross_F_[k];
+        if constexpr (Fx::rotation) T += cross_T_[k];
       }
       s.x.set(l, p_.x[i]);
       s.v.set(l, p_.v[i]);

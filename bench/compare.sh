@@ -1,0 +1,183 @@
+#!/usr/bin/env bash
+# The performance issue's benchmark, tinydem against LIGGGHTS side by side.
+#
+#   bench/compare.sh [--repeats N] [--steps N] [--quick] [--no-liggghts] [--no-100k] [--out DIR]
+#
+# Runs the settling benchmark (bench/bench_settle.cpp and its LIGGGHTS twin
+# bench/liggghts/settle.in: the same lattice, radii, walls, material, time
+# step and neighbour skin) in both codes, alternating them run by run:
+#   - 10,000 (20x20x25) and 100,000 (50x50x40) spheres, tinydem on 1 and 2
+#     threads against LIGGGHTS on 1 and 2 MPI ranks, its walls as six planes
+#     and as an STL mesh, settling phase and bed phase;
+#   - a polydisperse bed (radii 2 to 10 mm, time step 6e-5 s), the same way;
+#   - tinydem alone: the cost of each effect (all on, then rolling,
+#     twisting, rotation, drag, sliding off in turn), time per particle-step
+#     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
+#     resident set per particle at 100,000.
+# Throughputs are million particle-steps per second, min-max over repeats;
+# ratio = tinydem / LIGGGHTS, per repeat (runs next to each other), min-max.
+# Options: --repeats N (default 3), --steps N per phase (default 5000),
+# --quick (= --repeats 1 --steps 1000), --no-liggghts (tinydem only),
+# --no-100k (skip the 100,000-sphere runs), --out DIR (raw results and the
+# LIGGGHTS working files; default a temporary directory).
+# Installs liggghts and openmpi-bin with apt-get when they are missing
+# (Debian; as root or through sudo). Builds bench_settle in $BUILD (default build/).
+set -euo pipefail
+
+repeats=3 steps=5000 liggghts=1 big=1 out=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --repeats) repeats="$2"; shift 2 ;;
+    --steps) steps="$2"; shift 2 ;;
+    --quick) repeats=1 steps=1000; shift ;;
+    --no-liggghts) liggghts=0; shift ;;
+    --no-100k) big=0; shift ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+    *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$repeats$steps" in *[!0-9]*) echo "compare.sh: --repeats and --steps take positive integers" >&2; exit 2 ;; esac
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${BUILD:-$root/build}"
+if [ -z "$out" ]; then out="$(mktemp -d /tmp/tinydem-compare.XXXXXX)"; fi
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+results="$out/results.tsv"
+: > "$results"
+
+if [ "$liggghts" = 1 ] && { ! command -v liggghts >/dev/null || ! command -v mpirun >/dev/null; }; then
+  echo "installing liggghts and openmpi-bin ..." >&2
+  sudo_=""; [ "$(id -u)" = 0 ] || sudo_=sudo
+  $sudo_ apt-get install -y liggghts openmpi-bin >&2
+fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+make -C "$build" -j2 bench_settle >/dev/null
+bench="$build/bench_settle"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+
+# tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
+#   CASE code threads particles settle bed rss
+tinydem() {
+  local case_="$1" threads="$2"; shift 2
+  local line
+  line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
+  echo "$line" | awk -v c="$case_" -v t="$threads" '{
+    for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
+    printf "%s\ttinydem\t%s\t%s\t%s\t%s\t%s\n", c, t, v["particles"], v["settle"], v["bed"], v["rss"] }' >> "$results"
+}
+
+# liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
+liggghts_run() {
+  local case_="$1" ranks="$2" walls="$3" dt="$4" dir="$5" log
+  local cmd=(liggghts -var dt "$dt" -var steps "$steps" -var walls "$walls" -in settle.in -log none)
+  [ "$ranks" = 1 ] || cmd=(mpirun -np "$ranks" "${cmd[@]}")
+  log="$(cd "$dir" && "${cmd[@]}" 2>&1)" || { echo "$log" | tail -20 >&2; echo "compare.sh: LIGGGHTS failed in $dir" >&2; exit 1; }
+  echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" '
+    /^Loop time of/ { t[++n] = $4; steps = $9; atoms = $12 }
+    END { if (n < 2) exit 1
+          printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
+}
+
+# prepare CASE NX NY NZ [options]: the LIGGGHTS working directory of a case.
+prepare() {
+  local dir="$out/$1"; shift
+  mkdir -p "$dir"
+  cp "$root"/bench/liggghts/*.in "$dir/"
+  "$bench" "$1" "$2" "$3" 1 "${@:4}" --liggghts "$dir" >/dev/null
+}
+
+cases=("10k 20 20 25 1.5e-4")
+[ "$big" = 1 ] && cases+=("100k 50 50 40 1.5e-4")
+cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
+
+echo "results in $out (steps $steps per phase, $repeats repeats); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+for c in "${cases[@]}"; do
+  read -r name nx ny nz dt extra <<< "$c"
+  [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
+done
+for ((r = 1; r <= repeats; ++r)); do
+  for c in "${cases[@]}"; do
+    read -r name nx ny nz dt extra <<< "$c"
+    for t in 1 2; do
+      echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
+      tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
+      if [ "$liggghts" = 1 ]; then
+        liggghts_run "$name" "$t" planes "$dt" "$out/$name"
+        liggghts_run "$name" "$t" mesh "$dt" "$out/$name"
+      fi
+    done
+  done
+  # tinydem alone: effects, and sizes for the time per particle-step
+  all=rotation,sliding,rolling,twisting,drag,mesh
+  for off in none rolling twisting rotation drag sliding; do
+    fx="$(echo ",$all," | sed "s/,$off,/,/; s/^,//; s/,$//")"
+    tinydem "effects-all-but-$off" 1 20 20 25 --effects "$fx"
+  done
+  tinydem "size-1k" 1 10 10 10
+  tinydem "size-30k" 1 30 30 33
+done
+echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
+  function range(a, b) { return a == b ? sprintf("%.2f", a) : sprintf("%.2f-%.2f", a, b) }
+  function upd(key, x) { if (!(key in lo) || x < lo[key]) lo[key] = x; if (!(key in hi) || x > hi[key]) hi[key] = x }
+  {
+    c = $1; code = $2; t = $3; n[c] = $4
+    cnt[c, code, t]++
+    k = cnt[c, code, t]
+    v["settle", c, code, t, k] = $5; v["bed", c, code, t, k] = $6
+    upd("settle" SUBSEP c SUBSEP code SUBSEP t, $5); upd("bed" SUBSEP c SUBSEP code SUBSEP t, $6)
+    if ($7 != "-") rss[c, t] = ($7 > rss[c, t]) ? $7 : rss[c, t]
+    if (!(c in seen)) { seen[c] = 1; order[++nc] = c }
+  }
+  END {
+    printf "\nThroughput, million particle-steps per second (min-max over %d repeats, %d steps per phase)\n", repeats, steps
+    printf "ratio = tinydem / LIGGGHTS in the same repeat, min-max\n\n"
+    printf "| case | threads/ranks | phase | tinydem | LIGGGHTS planes | ratio | LIGGGHTS mesh | ratio |\n|---|---|---|---|---|---|---|---|\n"
+    for (i = 1; i <= nc; ++i) {
+      c = order[i]
+      if (c ~ /^(effects|size)/) continue
+      for (t = 1; t <= 2; ++t) for (p = 1; p <= 2; ++p) {
+        ph = p == 1 ? "settle" : "bed"
+        line = sprintf("| %s (%d) | %d | %s | %s", c, n[c], t, ph == "settle" ? "settling" : "bed", range(lo[ph, c, "tinydem", t], hi[ph, c, "tinydem", t]))
+        for (w = 1; w <= 2; ++w) {
+          code = w == 1 ? "liggghts-planes" : "liggghts-mesh"
+          if (!((ph, c, code, t) in lo)) { line = line " | - | -"; continue }
+          rmin = 1e30; rmax = 0
+          for (k = 1; k <= cnt[c, code, t] && k <= cnt[c, "tinydem", t]; ++k) {
+            q = v[ph, c, "tinydem", t, k] / v[ph, c, code, t, k]
+            if (q < rmin) rmin = q; if (q > rmax) rmax = q
+          }
+          line = line sprintf(" | %s | %s", range(lo[ph, c, code, t], hi[ph, c, code, t]), range(rmin, rmax))
+        }
+        print line " |"
+      }
+    }
+    printf "\nCost of each effect: tinydem, 1 thread, 10,000 spheres (all effects on, drag with water viscosity)\n\n"
+    printf "| effects | settling | bed |\n|---|---|---|\n"
+    for (i = 1; i <= nc; ++i) {
+      c = order[i]
+      if (c !~ /^effects/) continue
+      name = c; sub(/^effects-/, "", name); sub(/all-but-none/, "all", name); gsub(/-/, " ", name)
+      printf "| %s | %s | %s |\n", name, range(lo["settle", c, "tinydem", 1], hi["settle", c, "tinydem", 1]), range(lo["bed", c, "tinydem", 1], hi["bed", c, "tinydem", 1])
+    }
+    printf "\nTime per particle-step, tinydem, 1 thread, bed phase (best of the repeats)\n\n"
+    printf "| spheres | ns per particle-step |\n|---|---|\n"
+    split("size-1k 10k size-30k 100k", sizes, " ")
+    worst = 0; best = 1e30
+    for (s = 1; s <= 4; ++s) {
+      c = sizes[s]
+      if (!(("bed", c, "tinydem", 1) in hi)) continue
+      ns = 1000 / hi["bed", c, "tinydem", 1]
+      printf "| %d | %.1f |\n", n[c], ns
+      if (ns > worst) worst = ns; if (ns < best) best = ns
+    }
+    printf "\nlargest / smallest: %.2f\n", worst / best
+    if (("bed", "100k", "tinydem", 2) in hi) {
+      printf "\n2-thread speed-up at %d spheres (best of each): settling %.2f, bed %.2f\n", n["100k"],
+             hi["settle", "100k", "tinydem", 2] / hi["settle", "100k", "tinydem", 1], hi["bed", "100k", "tinydem", 2] / hi["bed", "100k", "tinydem", 1]
+      printf "peak resident set at %d spheres: %.1f MB, %.0f bytes per particle (whole process, 1 thread)\n", n["100k"], rss["100k", 1] / 1e6, rss["100k", 1] / n["100k"]
+    }
+  }' "$results"
