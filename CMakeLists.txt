@@ -35,9 +35,11 @@ file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
 add_library(tinydem_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(tinydem_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)
-# sqrt without the errno check, so that the batched contact kernel vectorises.
-# The solver never reads errno; sqrt is correctly rounded either way.
-target_compile_options(tinydem_solver PRIVATE -fno-math-errno)
+# So that the batched contact kernel vectorises: sqrt without the errno
+# check, and selects between values computed either way (a division may be
+# evaluated for a lane that does not use it). Neither changes a result: the
+# solver reads neither errno nor the floating-point exception flags.
+target_compile_options(tinydem_solver PRIVATE -fno-math-errno -fno-trapping-math)
 
 # render/: offscreen frames with OSMesa (never libGL), GLM, stb. Reads solver state only.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)

@@ -56,6 +56,11 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 make -C "$build" -j2 bench_settle >/dev/null
 bench="$build/bench_settle"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# OpenMP threads that spin at a barrier take the core from the thread they
+# wait for when the machine has other work: on a shared 2-core machine a
+# 2-thread run then drops ten-fold. Waiting threads sleep instead (set
+# OMP_WAIT_POLICY=active to compare).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 
 # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
 #   CASE code threads particles settle bed rss
@@ -92,7 +97,7 @@ cases=("10k 20 20 25 1.5e-4")
 [ "$big" = 1 ] && cases+=("100k 50 50 40 1.5e-4")
 cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
 
-echo "results in $out (steps $steps per phase, $repeats repeats); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=$OMP_WAIT_POLICY); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 for c in "${cases[@]}"; do
   read -r name nx ny nz dt extra <<< "$c"
   [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra

@@ -146,7 +146,8 @@ void World::compute_forces_batched() {
     // Mesh forces come last in each particle's sum, as in compute_forces:
     // no pair after particle i's own row adds to f[i].
     if constexpr (Fx::mesh)
-      for (std::size_t i = lo; i < hi; ++i) mesh_forces<Fx>(i, f[i], t[i]);
+      for (std::size_t i = lo; i < hi; ++i)
+        if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_forces<Fx>(i, f[i], t[i]);
   }
 }
 
