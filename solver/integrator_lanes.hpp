@@ -17,16 +17,18 @@ struct IntegratorLanes {
   // in: state, summed force and torque, positions at the last list build
   Lanes3<kLanes> x, v, w, F, T, x_built;
   LanesQuat<kLanes> q;
-  double inv_m[kLanes], inv_I[kLanes], gamma_v[kLanes];
+  double inv_m[kLanes], inv_I[kLanes], gamma_v[kLanes], R[kLanes];
   // out: the new state (x and v in place), |x - x_built|^2, |v|^2
   Lanes3<kLanes> w_new;
   LanesQuat<kLanes> q_new;
   double moved2[kLanes], v2[kLanes];
   long long large_angle[kLanes];  // nonzero: q_new and w_new of this lane are to be redone by advance_rotation
+  long long fast[kLanes];         // nonzero: moved more than half its radius (a tunnelling hazard)
+  long long outside[kLanes];      // nonzero: left the domain (or not finite)
 };
 
 template <class Fx>
-[[gnu::flatten]] inline void advance_lanes(IntegratorLanes& s, const Vec3& gravity, double dt) {
+[[gnu::flatten]] inline void advance_lanes(IntegratorLanes& s, const Vec3& gravity, const Box& domain, double dt) {
   for (int l = 0; l < kLanes; ++l) {
     Vec3 x = s.x.get(l), v = s.v.get(l);
     advance_translation<Fx>(x, v, s.F.get(l) * s.inv_m[l] + gravity, s.gamma_v[l], dt);
@@ -34,6 +36,10 @@ template <class Fx>
     s.v.set(l, v);
     s.moved2[l] = norm2(x - s.x_built.get(l));
     s.v2[l] = norm2(v);
+    s.fast[l] = s.v2[l] * dt * dt > 0.25 * s.R[l] * s.R[l];
+    const bool inside = (x.x >= domain.lo.x) & (x.y >= domain.lo.y) & (x.z >= domain.lo.z) & (x.x <= domain.hi.x) &
+                        (x.y <= domain.hi.y) & (x.z <= domain.hi.z);
+    s.outside[l] = !inside;
     if constexpr (Fx::rotation) {
       const Vec3 w = s.w.get(l);
       const Vec3 alpha = angular_acceleration<Fx>(s.T.get(l) * s.inv_I[l], w, s.gamma_v[l]);

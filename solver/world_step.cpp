@@ -267,46 +267,57 @@ void World::integrate_lanes() {
     IntegratorLanes s;
     const std::size_t i0 = std::size_t(c) * kLanes;
     const int m = int(std::min<std::int64_t>(kLanes, n - std::int64_t(i0)));
-    for (int l = 0; l < kLanes; ++l) {
-      const std::size_t i = i0 + (l < m ? l : 0);  // spare lanes repeat particle i0; their results are dropped
-      Vec3 F = p_.f[i];
-      [[maybe_unused]] Vec3 T;
-      if constexpr (Fx::rotation) T = p_.t[i];
+    // Reactions left in slots by earlier blocks, in slot order (as integrate() adds them).
+    for (std::size_t i = i0; i < i0 + m; ++i)
       for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-        F -= cross_F_[k];
-        if constexpr (Fx::rotation) T += cross_T_[k];
+        p_.f[i] -= cross_F_[k];
+        if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
       }
+    auto load = [&](int l, std::size_t i) {
       s.x.set(l, p_.x[i]);
       s.v.set(l, p_.v[i]);
-      s.F.set(l, F);
+      s.F.set(l, p_.f[i]);
       s.x_built.set(l, x_built_[i]);
       s.inv_m[l] = p_.inv_m[i];
+      s.R[l] = p_.R[i];
       s.gamma_v[l] = 0;
       if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
       if constexpr (Fx::rotation) {
         s.w.set(l, p_.w[i]);
         s.q.set(l, p_.q[i]);
-        s.T.set(l, T);
+        s.T.set(l, p_.t[i]);
         s.inv_I[l] = p_.inv_I[i];
       }
+    };
+    if (m == kLanes) {
+      for (int l = 0; l < kLanes; ++l) load(l, i0 + l);
+    } else {
+      for (int l = 0; l < kLanes; ++l) load(l, i0 + (l < m ? l : 0));  // spare lanes repeat i0, dropped
     }
-    advance_lanes<Fx>(s, gravity, dt);
+    advance_lanes<Fx>(s, gravity, domain, dt);
     for (int l = 0; l < m; ++l) {
       const std::size_t i = i0 + l;
       p_.x[i] = s.x.get(l);
       p_.v[i] = s.v.get(l);
       if constexpr (Fx::rotation) {
-        if (s.large_angle[l]) {
-          advance_rotation<Fx>(p_.q[i], p_.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
-        } else {
-          p_.q[i] = s.q_new.get(l);
-          p_.w[i] = s.w_new.get(l);
-        }
+        p_.q[i] = s.q_new.get(l);
+        p_.w[i] = s.w_new.get(l);
       }
       moved2 = std::max(moved2, s.moved2[l]);
       speed2 = std::max(speed2, s.v2[l]);
-      fast += s.v2[l] * dt * dt > 0.25 * p_.R[i] * p_.R[i];
-      if (!domain.contains(p_.x[i])) {
+      fast += int(s.fast[l] != 0);
+    }
+    for (int l = 0; l < m; ++l) {
+      const std::size_t i = i0 + l;
+      if constexpr (Fx::rotation)
+        if (s.large_angle[l]) {  // from the old q and w, still in the lanes
+          Quat q = s.q.get(l);
+          Vec3 w = s.w.get(l);
+          advance_rotation<Fx>(q, w, s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+          p_.q[i] = q;
+          p_.w[i] = w;
+        }
+      if (s.outside[l]) {  // NaN is outside too
         escaped_[i] = 1;
         ++escaped;
       }
