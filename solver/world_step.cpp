@@ -6,8 +6,10 @@
 #include <utility>
 
 #include "contact.hpp"
+#include "contact_batch.hpp"
 #include "effects.hpp"
 #include "integrator.hpp"
+#include "integrator_lanes.hpp"
 #include "mesh_contact.hpp"
 #include "world.hpp"
 
@@ -39,11 +41,7 @@ void World::compute_forces() {
         ContactGeometry g;
         ContactResult res;
         if (contact_geometry(x_i, R_i, p_.x[j], p_.R[j], fallback_n, g)) {
-          const double R_j = p_.R[j];
-          g.R_eff = R_i * R_j / (R_i + R_j);
-          const double dist = g.r_i + g.r_j;
-          g.R_roll = dist > 0 ? std::max(0.0, g.r_i * g.r_j / dist) : 0.0;
-          g.m_eff = 1.0 / (p_.inv_m[i] + p_.inv_m[j]);
+          particle_pair_geometry(R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], g);
           ContactSprings springs;
           if constexpr (Fx::sliding) springs.u_s = &pairs_.u_s[k];
           if constexpr (Fx::rolling) springs.u_r = &pairs_.u_r[k];
@@ -58,13 +56,98 @@ void World::compute_forces() {
           f[j] -= res.F;
           if constexpr (Fx::rotation) t[j] += res.T_j;
         } else {
-          cross_F_[slot] = res.F;
-          if constexpr (Fx::rotation) cross_T_[slot] = res.T_j;
+          cross_F_[slot_place_[slot]] = res.F;
+          if constexpr (Fx::rotation) cross_T_[slot_place_[slot]] = res.T_j;
           ++slot;
         }
       }
       if constexpr (Fx::mesh) mesh_forces<Fx>(i, f[i], t[i]);
     }
+  }
+}
+
+// The same forces as compute_forces(), the touching pairs of each block
+// gathered into batches for the vectorised kernel (contact_batch.hpp) and
+// their results added in pair order: the sums are those of compute_forces.
+template <class Fx>
+void World::compute_forces_batched() {
+  const std::size_t n = p_.size();
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
+  const double dt = cfg_.dt;
+  Vec3* const f = p_.f.data();
+  Vec3* const t = p_.t.data();
+
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    for (std::size_t i = lo; i < hi; ++i) {
+      f[i] = {};
+      if constexpr (Fx::rotation) t[i] = {};
+    }
+    PairBatch batch;
+    auto run_batch = [&] {
+      contact_forces<Fx>(batch, law_pp_, dt);
+      for (int l = 0; l < batch.count; ++l) {
+        const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
+        const Vec3 F = batch.F.get(l);
+        f[i] += F;
+        if constexpr (Fx::rotation) t[i] += batch.T_i.get(l);
+        if (s == kNoIndex) {
+          f[j] -= F;
+          if constexpr (Fx::rotation) t[j] += batch.T_j.get(l);
+        } else {
+          cross_F_[s] = F;
+          if constexpr (Fx::rotation) cross_T_[s] = batch.T_j.get(l);
+        }
+        if constexpr (Fx::sliding) pairs_.u_s[k] = batch.u_s.get(l);
+        if constexpr (Fx::rolling) pairs_.u_r[k] = batch.u_r.get(l);
+        if constexpr (Fx::twisting) pairs_.u_t[k] = batch.u_t[l];
+      }
+      batch.count = 0;
+    };
+    std::uint32_t slot = cross_start_[b];
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 x_i = p_.x[i];
+      const double R_i = p_.R[i];
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+        const std::uint32_t j = pairs_.other[k];
+        const std::uint32_t s = j < hi ? kNoIndex : slot_place_[slot++];
+        const Vec3 d = x_i - p_.x[j];
+        const double reach = R_i + p_.R[j], dist2 = norm2(d);
+        if (dist2 >= reach * reach) {  // within the skin, not touching
+          pairs_.erase_history(k);
+          if (s != kNoIndex) {
+            cross_F_[s] = {};
+            if constexpr (Fx::rotation) cross_T_[s] = {};
+          }
+          continue;
+        }
+        const int l = batch.count++;
+        batch.k[l] = k;
+        batch.i[l] = std::uint32_t(i);
+        batch.j[l] = j;
+        batch.slot[l] = s;
+        batch.d.set(l, d);
+        batch.dist2[l] = dist2;
+        batch.R_i[l] = R_i;
+        batch.R_j[l] = p_.R[j];
+        batch.inv_m_i[l] = p_.inv_m[i];
+        batch.inv_m_j[l] = p_.inv_m[j];
+        batch.dv.set(l, p_.v[i] - p_.v[j]);
+        if constexpr (Fx::rotation) batch.w_i.set(l, p_.w[i]), batch.w_j.set(l, p_.w[j]);
+        if constexpr (Fx::sliding) batch.u_s.set(l, pairs_.u_s[k]);
+        if constexpr (Fx::rolling) batch.u_r.set(l, pairs_.u_r[k]);
+        if constexpr (Fx::twisting) batch.u_t[l] = pairs_.u_t[k];
+        if (batch.count == kBatch) run_batch();
+      }
+    }
+    run_batch();
+    // Mesh forces come last in each particle's sum, as in compute_forces:
+    // no pair after particle i's own row adds to f[i].
+    if constexpr (Fx::mesh)
+      for (std::size_t i = lo; i < hi; ++i)
+        if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_forces<Fx>(i, f[i], t[i]);
   }
 }
 
@@ -85,8 +168,12 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   const double R_i = p_.R[i];
   for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
     const std::uint32_t e = mesh_pairs_.other[k];
+    const Element& el = mesh_.elements[e];
+    // The distance to a face's plane bounds the distance to the face: well
+    // beyond reach (the margin dwarfs round-off), mesh_touch would say no.
+    const bool far = std::fabs(dot(x_i - el.v[0], face_n_[e])) > 1.000001 * (R_i + el.radius);
     MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
-    if (n == kMaxTouches || !mesh_touch(x_i, R_i, mesh_.elements[e], t)) {
+    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, el, t)) {
       mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
       continue;
     }
@@ -142,9 +229,8 @@ void World::integrate() {
     [[maybe_unused]] Vec3 T;
     if constexpr (Fx::rotation) T = p_.t[i];
     for (std::uint32_t s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
-      const std::uint32_t slot = gather_slot_[s];
-      F -= cross_F_[slot];
-      if constexpr (Fx::rotation) T += cross_T_[slot];
+      F -= cross_F_[s];
+      if constexpr (Fx::rotation) T += cross_T_[s];
     }
     double gamma_v = 0;
     if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];  // = 9 eta / (2 rho R^2)
@@ -166,11 +252,94 @@ void World::integrate() {
   if (escaped) remove_escaped();
 }
 
+// The same step as integrate(), kLanes particles at a time.
+template <class Fx>
+void World::integrate_lanes() {
+  const std::int64_t n = std::int64_t(p_.size());
+  const std::int64_t chunks = (n + kLanes - 1) / kLanes;
+  const double dt = cfg_.dt;
+  const Vec3 gravity = cfg_.gravity;
+  const Box domain = cfg_.domain;
+  double moved2 = 0, speed2 = 0;
+  int escaped = 0, fast = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    IntegratorLanes s;
+    const std::size_t i0 = std::size_t(c) * kLanes;
+    const int m = int(std::min<std::int64_t>(kLanes, n - std::int64_t(i0)));
+    // Reactions left in slots by earlier blocks, in slot order (as integrate() adds them).
+    for (std::size_t i = i0; i < i0 + m; ++i)
+      for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+        p_.f[i] -= cross_F_[k];
+        if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
+      }
+    auto load = [&](int l, std::size_t i) {
+      s.x.set(l, p_.x[i]);
+      s.v.set(l, p_.v[i]);
+      s.F.set(l, p_.f[i]);
+      s.x_built.set(l, x_built_[i]);
+      s.inv_m[l] = p_.inv_m[i];
+      s.R[l] = p_.R[i];
+      s.gamma_v[l] = 0;
+      if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
+      if constexpr (Fx::rotation) {
+        s.w.set(l, p_.w[i]);
+        s.q.set(l, p_.q[i]);
+        s.T.set(l, p_.t[i]);
+        s.inv_I[l] = p_.inv_I[i];
+      }
+    };
+    if (m == kLanes) {
+      for (int l = 0; l < kLanes; ++l) load(l, i0 + l);
+    } else {
+      for (int l = 0; l < kLanes; ++l) load(l, i0 + (l < m ? l : 0));  // spare lanes repeat i0, dropped
+    }
+    advance_lanes<Fx>(s, gravity, domain, dt);
+    for (int l = 0; l < m; ++l) {
+      const std::size_t i = i0 + l;
+      p_.x[i] = s.x.get(l);
+      p_.v[i] = s.v.get(l);
+      if constexpr (Fx::rotation) {
+        p_.q[i] = s.q_new.get(l);
+        p_.w[i] = s.w_new.get(l);
+      }
+      moved2 = std::max(moved2, s.moved2[l]);
+      speed2 = std::max(speed2, s.v2[l]);
+      fast += int(s.fast[l] != 0);
+    }
+    for (int l = 0; l < m; ++l) {
+      const std::size_t i = i0 + l;
+      if constexpr (Fx::rotation)
+        if (s.large_angle[l]) {  // from the old q and w, still in the lanes
+          Quat q = s.q.get(l);
+          Vec3 w = s.w.get(l);
+          advance_rotation<Fx>(q, w, s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+          p_.q[i] = q;
+          p_.w[i] = w;
+        }
+      if (s.outside[l]) {  // NaN is outside too
+        escaped_[i] = 1;
+        ++escaped;
+      }
+    }
+  }
+  moved_ = std::sqrt(moved2);
+  max_speed_ = std::sqrt(speed2);
+  if (fast) ++tunnelling_steps_;
+  if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
+  if (escaped) remove_escaped();
+}
+
 template <unsigned E>
 void World::step_impl() {
   using Fx = Effects<E>;
-  compute_forces<Fx>();
-  integrate<Fx>();
+  if (cfg_.batched) {
+    compute_forces_batched<Fx>();
+    integrate_lanes<Fx>();
+  } else {
+    compute_forces<Fx>();
+    integrate<Fx>();
+  }
   if constexpr (Fx::mesh) move_mesh();
   time_ += cfg_.dt;
   ++step_count_;
