@@ -14,6 +14,7 @@ int cli_scenes(const Args& args);
 int cli_render(const Args& args);   // cli_render.cpp: PNG frames again from a run's CSV frames
 int cli_compare(const Args& args);  // cli_compare.cpp: image regression of two PNG files
 int cli_movie(const Args& args);    // cli_movie.cpp: an MP4 of PNG frames, with ffmpeg
+int cli_study(const Args& args);    // cli_study.cpp: the accuracy-versus-cost study (docs/accuracy.md)
 
 // A scene given by path, or the name of a built-in scene ("hourglass").
 std::string resolve_scene(const std::string& name_or_path);

@@ -19,6 +19,8 @@ const char* const kUsage =
     "  compare A.png B.png [--tolerance T] [--max-pixels N]\n"
     "      pixels differing by more than T (0-255), largest difference, PSNR; exit 1 beyond N pixels\n"
     "  movie DIR [--fps F] [--out FILE.mp4]   DIR/frame%06d.png into an MP4 (needs ffmpeg)\n"
+    "  study [--out DIR] [--quick] [--only dt,stiffness,effects,skin,dials,scenes]\n"
+    "      accuracy against cost: CSV tables and PNG plots in DIR (default out/study; docs/accuracy.md)\n"
     "  scenes      list the built-in scenes\n"
     "  help        this text\n";
 
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "render") return tinydem::cli_render(args);
     if (command == "compare") return tinydem::cli_compare(args);
     if (command == "movie") return tinydem::cli_movie(args);
+    if (command == "study") return tinydem::cli_study(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -1,0 +1,114 @@
+// Sweep 5, the other dials of WorldConfig: the interval between reorderings
+// of the particles by cell, and the size of the fixed force blocks; each run
+// on one and on two threads. Neither may break determinism: each setting
+// must give the same bits on 1 and 2 threads. They may change the rounding
+// of sums (another order of additions), so the trajectory may differ from
+// the default's; how far it drifts is reported.
+#include <omp.h>
+
+#include <cmath>
+#include <memory>
+
+#include "study_bed.hpp"
+#include "study_plot.hpp"
+#include "study_sweeps.hpp"
+#include "study_table.hpp"
+#include "study_worlds.hpp"
+
+namespace tinydem::study {
+
+namespace {
+
+struct Row {
+  Row(const std::string& d, int v, bool def) : dial(d), value(v), is_default(def) {}
+  std::string dial;
+  int value;
+  bool is_default;
+  double seconds[2] = {0, 0};  // 1 and 2 threads
+  BedResult r[2];
+};
+
+}  // namespace
+
+Sweep dials_sweep(const Options& o, const Rates& rates) {
+  auto rows = std::make_shared<std::vector<Row>>();
+  const WorldConfig defaults;
+  rows->emplace_back("default", 0, true);
+  for (int v : o.quick ? std::vector<int>{10, 100000} : std::vector<int>{10, 100, 10000, 100000})
+    rows->emplace_back("sort_interval", v, false);
+  for (int v : o.quick ? std::vector<int>{64, 4096} : std::vector<int>{32, 128, 2048, 4096})
+    rows->emplace_back("block_size", v, false);
+  BedSpec bed = bed_for(o.quick);
+  bed.duration = o.quick ? 0.08 : 0.15;
+  bed.keep_world = true;
+  Sweep sw{"dials", "sort interval and block size", {}, {}};
+  for (std::size_t k = 0; k < rows->size(); ++k) {
+    BedSpec spec = bed;
+    const Row& row = (*rows)[k];
+    if (row.dial == "sort_interval") spec.sort_interval = row.value;
+    if (row.dial == "block_size") spec.block_size = row.value;
+    const double steps = spec.duration / bed_reference_dt(spec);
+    for (int threads : {1, 2}) {
+      const std::string label = row.dial + (row.is_default ? "" : " " + std::to_string(row.value)) + ", " +
+                                std::to_string(threads) + " thread" + (threads > 1 ? "s" : "");
+      sw.jobs.push_back({label, rates.bed * steps * spec.n * (threads == 1 ? 1.0 : 0.8),
+                         [rows, k, spec, threads](const Progress& p) {
+                           Row& r = (*rows)[k];
+                           const int before = omp_get_max_threads();
+                           omp_set_num_threads(threads);
+                           r.seconds[threads - 1] = timed([&] { r.r[threads - 1] = run_bed(spec, p); });
+                           omp_set_num_threads(before);
+                         }});
+    }
+  }
+  sw.finish = [rows, defaults](Output& out) {
+    Table t{"dials",
+            {"dial", "value", "is_default", "wall_s_1_thread", "wall_s_2_threads", "same_bits_1_and_2_threads",
+             "same_bits_as_default", "largest_position_difference_over_rmin"},
+            {}};
+    const Row& base = rows->front();
+    int broken = 0;
+    for (const Row& row : *rows) {
+      const bool threads_same = same_state(*row.r[0].world, *row.r[1].world);
+      const bool as_default = same_state(*row.r[0].world, *base.r[0].world);
+      const double diff = largest_position_difference(*row.r[0].world, *base.r[0].world) / kBeadRmin;
+      broken += !threads_same;
+      const std::string dial = row.is_default ? "default" : row.dial;
+      const int value = row.is_default ? 0 : row.value;
+      t.add({dial, row.is_default ? "" : std::to_string(value), row.is_default ? "1" : "0", num(row.seconds[0]),
+             num(row.seconds[1]), yes_no(threads_same), yes_no(as_default), num(diff)});
+      char line[300];
+      std::snprintf(line, sizeof line,
+                    "dials: %s%s: %.2f s on 1 thread, %.2f s on 2; %s on 1 and 2 threads; %s (largest position "
+                    "difference %.3g R_min)",
+                    dial.c_str(), row.is_default ? "" : (" = " + std::to_string(value)).c_str(), row.seconds[0],
+                    row.seconds[1], threads_same ? "same bits" : "DIFFERENT BITS",
+                    as_default ? "same bits as the default" : "differs from the default", diff);
+      out.say(line);
+    }
+    out.say(broken ? "dials: DETERMINISM BROKEN by some setting" : "dials: every setting is deterministic across threads");
+    for (Row& row : *rows) row.r[0].world.reset(), row.r[1].world.reset();
+    out.files.push_back(t.write(out.dir));
+    if (!out.gnuplot) return;
+    auto series = [](const std::string& dial, const std::string& title, int pt) {
+      return "'dials.csv' using (strcol(\"dial\") eq '" + dial + "' ? column(\"value\") : NaN):\"wall_s_1_thread\" "
+             "with linespoints pointtype " + std::to_string(pt) + " title '" + title + ", 1 thread', \\\n"
+             "     '' using (strcol(\"dial\") eq '" + dial + "' ? column(\"value\") : NaN):\"wall_s_2_threads\" "
+             "with linespoints dashtype 2 pointtype " + std::to_string(pt + 1) + " title '" + title + ", 2 threads'";
+    };
+    char base_line[300];
+    std::snprintf(base_line, sizeof base_line,
+                  "%.6g with lines dashtype 3 linecolor rgb 'gray40' title 'defaults (sort %d, block %d), 1 thread'",
+                  base.seconds[0], defaults.sort_interval, defaults.block_size);
+    plot(out, "dials",
+         "set title 'Sort interval and force block size: cost (every setting deterministic across threads)'\n"
+         "set logscale x\nset xlabel 'sort interval (steps) or block size (particles)'\n"
+         "set ylabel 'wall time of the run (s)'\nset yrange [0:*]\n" +
+             default_marker(defaults.sort_interval, "default sort interval") +
+             default_marker(defaults.block_size, "default block size") + "plot " + series("sort_interval", "sort interval", 4) +
+             ", \\\n     " + series("block_size", "block size", 8) + ", \\\n     " + std::string(base_line) + "\n");
+  };
+  return sw;
+}
+
+}  // namespace tinydem::study

@@ -1,0 +1,65 @@
+#include "study_sweeps.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "input_error.hpp"
+#include "study_bed.hpp"
+#include "study_box.hpp"
+#include "study_impact.hpp"
+#include "study_worlds.hpp"
+
+namespace tinydem::study {
+
+void Output::say(const std::string& line) {
+  summary.push_back(line);
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+double timed(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Rates calibrate(const Options& o) {
+  Rates r;
+  BedSpec bed = bed_for(o.quick);
+  // The first steps of a bed are a falling lattice, cheaper than a bed in
+  // contact: the factor 3 is the ratio measured between the two (with the
+  // packing-fraction and energy samples of a whole run).
+  bed.duration = 300 * bed_reference_dt(bed);
+  const double t_bed = timed([&] { run_bed(bed); });
+  r.bed = 3.0 * t_bed / (300.0 * bed.n);
+  BoxSpec box;
+  box.n = o.quick ? 100 : 200;
+  box.dt = box_contact_time(box) / 30;
+  box.duration = 300 * box.dt;
+  const double t_box = timed([&] { run_box(box); });
+  r.box = t_box / (300.0 * box.n);
+  ImpactSpec impact;
+  impact.material = bead_material();
+  impact.dt = closed_contact_time(impact) / 50;
+  r.impact = timed([&] {
+               for (int k = 0; k < 5; ++k) run_impact(impact);
+             }) / 5;
+  return r;
+}
+
+const std::vector<std::string>& sweep_names() {
+  static const std::vector<std::string> names = {"dt", "stiffness", "effects", "skin", "dials", "scenes"};
+  return names;
+}
+
+Sweep make_sweep(const std::string& name, const Options& o, const Rates& r) {
+  if (name == "dt") return dt_sweep(o, r);
+  if (name == "stiffness") return stiffness_sweep(o, r);
+  if (name == "effects") return effects_sweep(o, r);
+  if (name == "skin") return skin_sweep(o, r);
+  if (name == "dials") return dials_sweep(o, r);
+  if (name == "scenes") return scenes_sweep(o, r);
+  throw InputError("study: unknown sweep '" + name + "'");
+}
+
+}  // namespace tinydem::study
