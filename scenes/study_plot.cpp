@@ -51,12 +51,12 @@ std::string gp_quote(const std::string& text) {
   return q + "'";
 }
 
-std::string default_marker(double x, const std::string& text) {
+std::string default_marker(double x, const std::string& text, double label_y) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead dashtype 2 linewidth 2 linecolor rgb 'gray40' front\n"
-                "set label %s at %.10g, graph 0.97 left offset 0.5, 0 textcolor rgb 'gray30' front\n",
-                x, x, gp_quote(text).c_str(), x);
+                "set label %s at %.10g, graph %.3g left offset 0.5, 0 textcolor rgb 'gray30' front\n",
+                x, x, gp_quote(text).c_str(), x, label_y);
   return line;
 }
 
@@ -66,7 +66,7 @@ void plot(Output& out, const std::string& name, const std::string& body) {
     put(f, "# Made by tinydem study; run `gnuplot %s` in this directory to draw %s again.\n", script.c_str(),
         png.c_str());
     put(f, "set terminal pngcairo size 1000,680 enhanced font 'Sans,11'\nset output %s\n", gp_quote(tmp).c_str());
-    put(f, "set datafile separator ','\nset grid\nset key outside right top box opaque\n%s", body.c_str());
+    put(f, "set datafile separator ','\nset grid\nset key below box\n%s", body.c_str());
   });
   out.files.push_back(out.dir + "/" + script);
   const std::string log = out.dir + "/" + name + ".log";

@@ -15,7 +15,7 @@ bool gnuplot_available();
 void plot(Output& out, const std::string& name, const std::string& body);
 
 // gnuplot commands for a dashed vertical line at x with a label: the project's default.
-std::string default_marker(double x, const std::string& text);
+std::string default_marker(double x, const std::string& text, double label_y = 0.97);
 
 // A gnuplot string literal (single quotes) of text.
 std::string gp_quote(const std::string& text);

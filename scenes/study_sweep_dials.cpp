@@ -6,6 +6,7 @@
 // the default's; how far it drifts is reported.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -68,20 +69,35 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
             {}};
     const Row& base = rows->front();
     int broken = 0;
-    for (const Row& row : *rows) {
+    // Each dial's rows in order of value, the default run among them.
+    struct Listed {
+      const Row* row;
+      std::string dial;
+      int value;
+    };
+    std::vector<Listed> listed;
+    for (const std::string dial : {"sort_interval", "block_size"}) {
+      std::vector<Listed> these{{&base, dial, dial == "sort_interval" ? defaults.sort_interval : defaults.block_size}};
+      for (const Row& row : *rows)
+        if (row.dial == dial) these.push_back({&row, dial, row.value});
+      std::sort(these.begin(), these.end(), [](const Listed& a, const Listed& b) { return a.value < b.value; });
+      listed.insert(listed.end(), these.begin(), these.end());
+    }
+    for (const Listed& item : listed) {
+      const Row& row = *item.row;
+      const int value = item.value;
+      const std::string& dial = item.dial;
       const bool threads_same = same_state(*row.r[0].world, *row.r[1].world);
       const bool as_default = same_state(*row.r[0].world, *base.r[0].world);
       const double diff = largest_position_difference(*row.r[0].world, *base.r[0].world) / kBeadRmin;
       broken += !threads_same;
-      const std::string dial = row.is_default ? "default" : row.dial;
-      const int value = row.is_default ? 0 : row.value;
-      t.add({dial, row.is_default ? "" : std::to_string(value), row.is_default ? "1" : "0", num(row.seconds[0]),
+      t.add({dial, std::to_string(value), row.is_default ? "1" : "0", num(row.seconds[0]),
              num(row.seconds[1]), yes_no(threads_same), yes_no(as_default), num(diff)});
       char line[300];
       std::snprintf(line, sizeof line,
                     "dials: %s%s: %.2f s on 1 thread, %.2f s on 2; %s on 1 and 2 threads; %s (largest position "
                     "difference %.3g R_min)",
-                    dial.c_str(), row.is_default ? "" : (" = " + std::to_string(value)).c_str(), row.seconds[0],
+                    dial.c_str(), (" = " + std::to_string(value) + (row.is_default ? " (default)" : "")).c_str(), row.seconds[0],
                     row.seconds[1], threads_same ? "same bits" : "DIFFERENT BITS",
                     as_default ? "same bits as the default" : "differs from the default", diff);
       out.say(line);
@@ -105,7 +121,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
          "set logscale x\nset xlabel 'sort interval (steps) or block size (particles)'\n"
          "set ylabel 'wall time of the run (s)'\nset yrange [0:*]\n" +
              default_marker(defaults.sort_interval, "default sort interval") +
-             default_marker(defaults.block_size, "default block size") + "plot " + series("sort_interval", "sort interval", 4) +
+             default_marker(defaults.block_size, "default block size", 0.9) + "plot " + series("sort_interval", "sort interval", 4) +
              ", \\\n     " + series("block_size", "block size", 8) + ", \\\n     " + std::string(base_line) + "\n");
   };
   return sw;

@@ -55,6 +55,12 @@ std::vector<ImpactCase> impact_cases() {
 
 const std::vector<std::string> kQuantities = {"contact_time", "max_overlap", "restitution", "spin", "tangential"};
 
+std::string spaced(std::string s) {
+  for (char& c : s)
+    if (c == '_') c = ' ';
+  return s;
+}
+
 double rel(double got, double want) { return std::fabs(got - want) / std::fabs(want); }
 
 std::string tc_label(double divisor) {
@@ -160,7 +166,7 @@ void finish_impacts(State& s, Output& out) {
                     "%s'dt_impacts.csv' using \"dt_over_tc\":(strcol(\"case\") eq %s ? column(\"err_%s\") : NaN) "
                     "with linespoints linestyle %d title %s",
                     "", gp_quote(ic.name).c_str(), kQuantities[q].c_str(), style,
-                    gp_quote(ic.name + ": " + kQuantities[q] + " (" + order_text(f) + ")").c_str());
+                    gp_quote(ic.name + ": " + spaced(kQuantities[q]) + " (" + order_text(f) + ")").c_str());
       std::string& target = elastic ? elastic_plot : damped_plot;
       target += (target.empty() ? "plot " : ", \\\n     ") + std::string(plot_line);
       ++style;
@@ -235,8 +241,6 @@ void finish_box(State& s, Output& out) {
            "plot 'dt_energy.csv' using \"wall_s\":(strcol(\"ok\") eq \"yes\" ? column(\"max_error\") : NaN) with linespoints "
            "pointtype 7 title " +
            gp_quote("largest error during the run (" + order_text(f) + " in dt)") +
-           ", \\\n     '' using \"wall_s\":(abs(column(\"final_error\"))) with linespoints pointtype 5 title " +
-           gp_quote("error at the end (" + order_text(g) + " in dt)") +
            ", \\\n     '' using \"wall_s\":\"max_error\":\"label\" with labels offset 0,1 notitle"
            ", \\\n     '' using \"wall_s\":(column(\"is_default\") == 1 ? column(\"max_error\") : NaN) with points "
            "pointtype 6 pointsize 3 linewidth 2 linecolor rgb 'black' title 'default dt (reference step)'\n");

@@ -41,7 +41,7 @@ struct Row {
 Sweep effects_sweep(const Options& o, const Rates& rates) {
   auto rows = std::make_shared<std::vector<Row>>();
   const std::vector<Config> configs = {
-      {"scenes' set (rotation sliding rolling)", kScenesSet},
+      {"scenes' set", kScenesSet},
       {"+ twisting", kScenesSet | kTwisting},
       {"+ drag (air)", kScenesSet | kDrag, kAirViscosity},
       {"- rolling", kScenesSet & ~kRolling},
@@ -85,7 +85,7 @@ Sweep effects_sweep(const Options& o, const Rates& rates) {
     if (!out.gnuplot) return;
     plot(out, "effects",
          "set title 'Effects on and off: settled bed of " + std::to_string(bed.n) +
-             " beads (first bar: the scenes'' set, the default)'\n"
+             " beads (first bar: the scenes'' set rotation sliding rolling, the default)'\n"
              "set style fill solid 0.5 border -1\nset boxwidth 0.6\nset xtics rotate by -30 left\n"
              "set bmargin 8\nset ylabel 'wall time of the run (s, one thread)'\n"
              "set y2label 'packing fraction - that of the scenes'' set'\nset y2tics\nset ytics nomirror\n"
