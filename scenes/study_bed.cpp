@@ -94,6 +94,7 @@ BedResult run_bed(const BedSpec& s, const Progress& progress) {
   const double m_mean = 4.0 / 3.0 * M_PI * c.material.density * mean_cube();
   const double R_mean = 0.5 * (kBeadRmin + kBeadRmax);
   r.final_overlap = e.max_overlap_ratio;
+  r.contacts = e.contacts;
   r.kinetic = (e.kinetic + e.rotational) / (std::max<std::size_t>(1, e.particles) * m_mean * kGravity * R_mean);
   r.packing_fraction = packing_fraction(w->particles(), bed_region(s), kBeadRmin / 5);
   r.steps = w->step_count();

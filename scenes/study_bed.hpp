@@ -33,6 +33,7 @@ struct BedResult {
   double kinetic = 0;           // final kinetic + rotational energy per bead over m g R (mean bead)
   double dt = 0;
   std::int64_t steps = 0, rebuilds = 0;
+  std::size_t contacts = 0;     // at the end, particle-particle and particle-wall
   std::size_t removed = 0;
   std::int64_t tunnelling_steps = 0;
   bool ok = false;              // finite, nothing lost, overlaps below half a radius

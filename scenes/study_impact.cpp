@@ -44,7 +44,7 @@ ImpactResult run_impact(const ImpactSpec& s) {
   c.dt = s.dt;
   c.effects = s.effects | (s.wall ? kMesh : 0u);
   c.domain = {{-1, -1, -1}, {1, 1, 1}};
-  const double gap = 1e-3 * s.R;
+  const double gap = 1e-3 * s.R + s.phase * s.v_n * s.dt;
   Mesh mesh;
   if (s.wall) {
     Element e;

@@ -16,6 +16,7 @@ struct ImpactSpec {
   double v_t = 0.0;           // tangential speed along +x (wall only), m/s
   Material material;          // e_n and mu_s are read from here
   double dt = 0;              // s
+  double phase = 0;           // in [0, 1): where in its step the contact begins (the start gap grows by phase v_n dt)
   unsigned effects = kRotation | kSliding;  // kMesh is added for the wall
 };
 

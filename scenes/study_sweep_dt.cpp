@@ -20,6 +20,7 @@ namespace {
 
 constexpr double kAsymptotic = 1.0 / 50;  // orders are fitted on dt <= t_c / 50
 constexpr double kBlowUp = 0.5;           // a relative error above this counts as blown up
+constexpr int kPhases = 4;                // contact beginning at 0, 1/4, 1/2, 3/4 of a step: errors averaged
 
 struct ImpactCase {
   std::string name;
@@ -81,8 +82,8 @@ std::string order_text(const OrderFit& f) {
 
 struct ImpactRow {
   std::size_t c;
-  double divisor, seconds = 0;
-  ImpactResult r;
+  double divisor, seconds = 0;  // seconds: mean over the phases
+  std::vector<ImpactResult> r;  // one per phase
 };
 struct BoxRow {
   double divisor, seconds = 0;
@@ -121,16 +122,22 @@ void finish_impacts(State& s, Output& out) {
     const ImpactResult ex = exact_impact(ic.spec);
     const double t_c = closed_contact_time(ic.spec);
     const bool elastic = ic.spec.material.restitution == 1.0;
-    // What each quantity is compared with: the model's exact solution.
-    auto errors = [&](const ImpactResult& r) {
+    // What each quantity is compared with: the model's exact solution; the
+    // mean over the phases of |relative error|.
+    auto errors = [&](const std::vector<ImpactResult>& runs) {
       std::vector<double> e(5, std::nan(""));
-      if (!ic.oblique) {
-        e[0] = rel(r.contact_time, ex.contact_time);
-        e[1] = rel(r.max_overlap, ex.max_overlap);
-        e[2] = rel(r.restitution, ex.restitution);
-      } else {
-        e[3] = rel(r.spin, ex.spin);
-        e[4] = rel(r.tangential, ex.tangential);
+      for (int q = 0; q < 5; ++q)
+        if ((q >= 3) == ic.oblique) e[q] = 0;
+      for (const ImpactResult& r : runs) {
+        const double n = double(runs.size());
+        if (!ic.oblique) {
+          e[0] += rel(r.contact_time, ex.contact_time) / n;
+          e[1] += rel(r.max_overlap, ex.max_overlap) / n;
+          e[2] += rel(r.restitution, ex.restitution) / n;
+        } else {
+          e[3] += rel(r.spin, ex.spin) / n;
+          e[4] += rel(r.tangential, ex.tangential) / n;
+        }
       }
       return e;
     };
@@ -140,9 +147,11 @@ void finish_impacts(State& s, Output& out) {
     for (const ImpactRow& row : s.impacts) {
       if (row.c != c) continue;
       const std::vector<double> e = errors(row.r);
+      bool ok = true;
+      for (const ImpactResult& r : row.r) ok = ok && r.ok;
       std::vector<std::string> fields{ic.name, num(t_c / row.divisor), num(1 / row.divisor), num(row.divisor),
-                                      num(row.seconds), yes_no(row.r.ok)};
-      double worst = row.r.ok ? 0 : INFINITY;
+                                      num(row.seconds), yes_no(ok)};
+      double worst = ok ? 0 : INFINITY;
       for (int q = 0; q < 5; ++q) {
         fields.push_back(std::isnan(e[q]) ? "" : num(e[q]));
         if (!std::isnan(e[q])) worst = std::max(worst, std::isfinite(e[q]) ? e[q] : INFINITY);
@@ -195,7 +204,7 @@ void finish_impacts(State& s, Output& out) {
   const std::string axes =
       "set logscale xy\nset format y '10^{%L}'\nset xrange [*:1.2]\n"
       "set xlabel 'time step dt / Hertz contact time t_c (spec 8)'\n"
-      "set ylabel 'relative error against the exact solution of the model'\n" +
+      "set ylabel 'relative error against the exact solution of the model (mean of 4 contact phases)'\n" +
       default_marker(marker, "default dt (reference step)");
   plot(out, "dt_impacts_elastic",
        "set title 'Elastic impacts (e_n = 1), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa'\n" + axes + elastic_plot + "\n");
@@ -315,13 +324,19 @@ Sweep dt_sweep(const Options& o, const Rates& rates) {
   const std::vector<double> divisors = {1000, 500, 200, 100, 50, 20, 10, 5, 3, 2, 1};  // cheap: also in --quick
   s->impacts.reserve(s->cases.size() * divisors.size());
   for (std::size_t c = 0; c < s->cases.size(); ++c)
-    for (double d : divisors) s->impacts.push_back({c, d, 0, {}});
-  sw.jobs.push_back({"impacts", rates.impact * s->impacts.size(), [s](const Progress& p) {
+    for (double d : divisors) s->impacts.push_back({c, d, 0, std::vector<ImpactResult>(kPhases)});
+  sw.jobs.push_back({"impacts", rates.impact * kPhases * s->impacts.size(), [s](const Progress& p) {
                        for (std::size_t k = 0; k < s->impacts.size(); ++k) {
                          ImpactRow& row = s->impacts[k];
                          ImpactSpec spec = s->cases[row.c].spec;
                          spec.dt = closed_contact_time(spec) / row.divisor;
-                         row.seconds = timed([&] { row.r = run_impact(spec); });
+                         row.seconds = timed([&] {
+                                         for (int k = 0; k < kPhases; ++k) {
+                                           spec.phase = double(k) / kPhases;
+                                           row.r[k] = run_impact(spec);
+                                         }
+                                       }) /
+                                       kPhases;
                          p(double(k + 1) / s->impacts.size());
                        }
                      }});

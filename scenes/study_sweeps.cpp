@@ -1,6 +1,7 @@
 #include "study_sweeps.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "input_error.hpp"
@@ -26,12 +27,12 @@ double timed(const std::function<void()>& f) {
 Rates calibrate(const Options& o) {
   Rates r;
   BedSpec bed = bed_for(o.quick);
-  // The first steps of a bed are a falling lattice, cheaper than a bed in
-  // contact: the factor 3 is the ratio measured between the two (with the
-  // packing-fraction and energy samples of a whole run).
-  bed.duration = 300 * bed_reference_dt(bed);
+  // The first 0.04 s of a bed: the lowest layers land. A whole run, most of
+  // it in contact, costs about 1.5 times as much per step (measured).
+  bed.duration = 0.04;
+  const double steps = std::round(bed.duration / bed_reference_dt(bed));
   const double t_bed = timed([&] { run_bed(bed); });
-  r.bed = 3.0 * t_bed / (300.0 * bed.n);
+  r.bed = 1.5 * t_bed / (steps * bed.n);
   BoxSpec box;
   box.n = o.quick ? 100 : 200;
   box.dt = box_contact_time(box) / 30;

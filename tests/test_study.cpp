@@ -34,16 +34,23 @@ ImpactSpec impact(double restitution, bool wall, double v_t = 0) {
 
 double rel(double got, double want) { return std::fabs(got - want) / std::fabs(want); }
 
-// Relative errors of one quantity at dt = t_c / divisor.
+// Relative errors of one quantity at dt = t_c / divisor, the mean over four
+// places in its step where the contact begins (as the study does: a single
+// one leaves a jagged curve, the phase moving with dt).
 template <class Get>
 std::vector<double> errors(ImpactSpec s, const std::vector<double>& divisors, Get get) {
   const double ref = get(exact_impact(s));
   std::vector<double> e;
   for (double d : divisors) {
     s.dt = closed_contact_time(s) / d;
-    const ImpactResult r = run_impact(s);
-    REQUIRE(r.ok);
-    e.push_back(rel(get(r), ref));
+    double sum = 0;
+    for (int k = 0; k < 4; ++k) {
+      s.phase = k / 4.0;
+      const ImpactResult r = run_impact(s);
+      REQUIRE(r.ok);
+      sum += rel(get(r), ref) / 4;
+    }
+    e.push_back(sum);
   }
   return e;
 }
@@ -128,14 +135,14 @@ TEST_CASE("study: elastic impacts converge at second order in dt", "[study]") {
     check_shrinking(e);
     CHECK(fit_order(steps_of(kDivisors), e, 1).order == Approx(2).margin(0.3));
   }
-  // The spin of an oblique impact in gross sliding reaches a floor near 1e-6
-  // (where in its step the contact begins) below t_c/100: fitted above it.
-  const std::vector<double> coarse = {10, 20, 40, 80};
+  // Oblique impact in gross sliding: the friction mu |F_n| depends on the
+  // position only too. The spin (an impulse of a time-symmetric scheme)
+  // converges a little faster than 2 (2.4 measured): at least 1.7 asserted.
   const ImpactSpec s = impact(1.0, true, 5.0);
-  const std::vector<double> e = errors(s, coarse, [](const ImpactResult& r) { return r.spin; });
+  const std::vector<double> e = errors(s, kDivisors, [](const ImpactResult& r) { return r.spin; });
   INFO("spin errors " << e[0] << " " << e[1] << " " << e[2] << " " << e[3]);
   check_shrinking(e);
-  CHECK(fit_order(steps_of(coarse), e, 1).order > 1.7);
+  CHECK(fit_order(steps_of(kDivisors), e, 1).order > 1.7);
 }
 
 TEST_CASE("study: damped impacts converge at first order in dt", "[study]") {
@@ -153,6 +160,10 @@ TEST_CASE("study: damped impacts converge at first order in dt", "[study]") {
     CHECK(fit_order(steps_of(kDivisors), tc, 1).order == Approx(1).margin(0.3));
     CHECK(fit_order(steps_of(kDivisors), e, 1).order == Approx(1).margin(0.3));
   }
+  const std::vector<double> spin = errors(impact(0.5, true, 5.0), kDivisors, [](const ImpactResult& r) { return r.spin; });
+  INFO("spin errors " << spin[0] << " " << spin[3]);
+  check_shrinking(spin);
+  CHECK(fit_order(steps_of(kDivisors), spin, 1).order == Approx(1).margin(0.3));
 }
 
 TEST_CASE("study: energy of an elastic box stays bounded and its error shrinks with dt", "[study]") {
