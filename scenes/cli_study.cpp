@@ -117,14 +117,14 @@ int cli_study(const Args& args) {
   std::printf("tinydem: study: calibrating ...\n");
   std::fflush(stdout);
   study::Rates rates;
-  const double t_cal = study::timed([&] { rates = study::calibrate(a.options); });
+  const double t_cal = study::wall_timed([&] { rates = study::calibrate(a.options); });
   std::vector<study::Sweep> sweeps;
   double total = 0;
   std::size_t jobs = 0;
   std::string names;
   for (const std::string& name : a.only) {
     sweeps.push_back(study::make_sweep(name, a.options, rates));
-    for (const study::Job& j : sweeps.back().jobs) total += j.estimate;
+    for (study::Job& j : sweeps.back().jobs) total += j.estimate *= rates.load;  // CPU seconds -> wall
     jobs += sweeps.back().jobs.size();
     names += (names.empty() ? "" : ", ") + name;
   }

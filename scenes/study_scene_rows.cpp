@@ -104,7 +104,7 @@ Sweep scenes_sweep(const Options& o, const Rates& rates) {
     const Scene scene = read_scene(resolve_scene(row.scene), row.overrides);
     const Simulation probe(scene);
     double beads = double(scene.particles.size());
-    for (const SpawnSpec& sp : scene.spawns) beads += 0.6 * sp.count;  // poured over the run: on average fewer
+    for (const SpawnSpec& sp : scene.spawns) beads += sp.count;  // poured over the run, but spawning costs too (measured)
     const double estimate = rates.bed * double(probe.total_steps()) * beads;
     sw.jobs.push_back({row.scene + ": " + row.label, estimate, [rows, results, k, scene](const Progress& p) {
                          Result& res = (*results)[k];
@@ -123,7 +123,7 @@ Sweep scenes_sweep(const Options& o, const Rates& rates) {
   }
   sw.finish = [rows, results](Output& out) {
     Table t{"scenes",
-            {"sweep", "scene", "label", "overrides", "outcome", "value", "change", "wall_s", "wall_change_percent",
+            {"sweep", "scene", "label", "overrides", "outcome", "value", "change", "cpu_s", "cpu_change_percent",
              "particles"},
             {}};
     for (std::size_t k = 0; k < rows->size(); ++k) {

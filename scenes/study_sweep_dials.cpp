@@ -63,13 +63,14 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
                        }});
     for (int threads : {1, 2}) {
       const std::string label = name + ", check on " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : "");
-      sw.jobs.push_back({label, 2 * rates.bed * check_steps * spec.n * threads,
+      // Two threads that sync every step were 10 to 50 times slower than one on the loaded test machine.
+      sw.jobs.push_back({label, 2 * rates.bed * check_steps * spec.n * (threads == 1 ? 1 : 10),
                          [rows, k, check_steps, threads](const Progress& p) {
                            Row& r = (*rows)[k];
                            auto w = std::make_shared<World>(*r.r.world);  // a copy continues bit for bit
                            const int before = omp_get_max_threads();
                            omp_set_num_threads(threads);
-                           r.check_seconds[threads - 1] = timed([&] {
+                           r.check_seconds[threads - 1] = wall_timed([&] {
                              for (int s = 0; s < check_steps; s += 50) {
                                w->steps(50);
                                p(double(s + 50) / check_steps);
@@ -83,7 +84,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
   }
   sw.finish = [rows, defaults, check_steps](Output& out) {
     Table t{"dials",
-            {"dial", "value", "is_default", "wall_s", "same_bits_as_default", "largest_position_difference_over_rmin",
+            {"dial", "value", "is_default", "cpu_s", "same_bits_as_default", "largest_position_difference_over_rmin",
              "check_steps", "check_wall_s_1_thread", "check_wall_s_2_threads", "check_contacts", "same_bits_1_and_2_threads"},
             {}};
     const Row& base = rows->front();
@@ -128,7 +129,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
     out.files.push_back(t.write(out.dir));
     if (!out.gnuplot) return;
     auto series = [](const std::string& dial, const std::string& title, int pt) {
-      return "'dials.csv' using (strcol(\"dial\") eq '" + dial + "' ? column(\"value\") : NaN):\"wall_s\" "
+      return "'dials.csv' using (strcol(\"dial\") eq '" + dial + "' ? column(\"value\") : NaN):\"cpu_s\" "
              "with linespoints pointtype " + std::to_string(pt) + " title '" + title + "'";
     };
     char base_line[300];
@@ -138,7 +139,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
     plot(out, "dials",
          "set title 'Sort interval and force block size: cost of 0.15 s of a settling bed (one thread)'\n"
          "set logscale x\nset xlabel 'sort interval (steps) or block size (particles)'\n"
-         "set ylabel 'wall time of the run (s)'\nset yrange [0:*]\n" +
+         "set ylabel 'CPU time of the run (s, one thread = wall time when idle)'\nset yrange [0:*]\n" +
              default_marker(defaults.sort_interval, "default sort interval") +
              default_marker(defaults.block_size, "default block size", 0.9) + "plot " + series("sort_interval", "sort interval", 4) +
              ", \\\n     " + series("block_size", "block size", 8) + ", \\\n     " + std::string(base_line) + "\n");

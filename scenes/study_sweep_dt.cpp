@@ -108,7 +108,7 @@ struct State {
 
 void finish_impacts(State& s, Output& out) {
   Table t{"dt_impacts",
-          {"case", "dt", "dt_over_tc", "steps_per_contact", "wall_s", "ok", "err_contact_time", "err_max_overlap",
+          {"case", "dt", "dt_over_tc", "steps_per_contact", "cpu_s", "ok", "err_contact_time", "err_max_overlap",
            "err_restitution", "err_spin", "err_tangential"},
           {}};
   Table ref{"dt_impact_references",
@@ -204,17 +204,17 @@ void finish_impacts(State& s, Output& out) {
   const std::string axes =
       "set logscale xy\nset format y '10^{%L}'\nset xrange [*:1.2]\n"
       "set xlabel 'time step dt / Hertz contact time t_c (spec 8)'\n"
-      "set ylabel 'relative error against the exact solution of the model (mean of 4 contact phases)'\n" +
+      "set ylabel 'relative error against the exact solution of the model'\n" +
       default_marker(marker, "default dt (reference step)");
   plot(out, "dt_impacts_elastic",
-       "set title 'Elastic impacts (e_n = 1), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa'\n" + axes + elastic_plot + "\n");
+       "set title 'Elastic impacts (e_n = 1), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa; mean error of 4 contact phases'\n" + axes + elastic_plot + "\n");
   plot(out, "dt_impacts_damped",
-       "set title 'Damped impacts (e_n = 0.5), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa'\n" + axes + damped_plot + "\n");
+       "set title 'Damped impacts (e_n = 0.5), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa; mean error of 4 contact phases'\n" + axes + damped_plot + "\n");
 }
 
 void finish_box(State& s, Output& out) {
   Table t{"dt_energy",
-          {"dt", "dt_over_tc", "label", "is_default", "wall_s", "steps", "ok", "max_error", "final_error",
+          {"dt", "dt_over_tc", "label", "is_default", "cpu_s", "steps", "ok", "max_error", "final_error",
            "collisions", "removed", "tunnelling_steps"},
           {}};
   const double t_c = box_contact_time(s.box);
@@ -246,12 +246,12 @@ void finish_box(State& s, Output& out) {
        "set title 'Energy error, e_n = 1, no friction: " + std::to_string(s.box.n) +
            " spheres colliding in a closed box'\n"
            "set logscale xy\nset format y '10^{%L}'\n"
-           "set xlabel 'wall time of the run (s, one thread)'\nset ylabel 'relative energy error |E - E_0| / E_0'\n"
-           "plot 'dt_energy.csv' using \"wall_s\":(strcol(\"ok\") eq \"yes\" ? column(\"max_error\") : NaN) with linespoints "
+           "set xlabel 'CPU time of the run (s, one thread = wall time when idle)'\nset ylabel 'relative energy error |E - E_0| / E_0'\n"
+           "plot 'dt_energy.csv' using \"cpu_s\":(strcol(\"ok\") eq \"yes\" ? column(\"max_error\") : NaN) with linespoints "
            "pointtype 7 title " +
            gp_quote("largest error during the run (" + order_text(f) + " in dt)") +
-           ", \\\n     '' using \"wall_s\":\"max_error\":\"label\" with labels offset 0,1 notitle"
-           ", \\\n     '' using \"wall_s\":(column(\"is_default\") == 1 ? column(\"max_error\") : NaN) with points "
+           ", \\\n     '' using \"cpu_s\":\"max_error\":\"label\" with labels offset 0,1 notitle"
+           ", \\\n     '' using \"cpu_s\":(column(\"is_default\") == 1 ? column(\"max_error\") : NaN) with points "
            "pointtype 6 pointsize 3 linewidth 2 linecolor rgb 'black' title 'default dt (reference step)'\n");
 }
 
@@ -266,7 +266,7 @@ void finish_bed(State& s, Output& out) {
   const double spread = std::sqrt(var);
   const double t_c = bed_contact_time(s.bed), dt_ref = bed_reference_dt(s.bed);
   Table t{"dt_bed",
-          {"dt", "dt_over_reference", "dt_over_tc", "label", "is_default", "wall_s", "steps", "ok",
+          {"dt", "dt_over_reference", "dt_over_tc", "label", "is_default", "cpu_s", "steps", "ok",
            "packing_fraction", "abs_change", "max_overlap_over_R", "kinetic_over_mgR", "removed", "tunnelling_steps"},
           {}};
   std::vector<double> x, err;
@@ -274,7 +274,7 @@ void finish_bed(State& s, Output& out) {
   for (const BedRow& row : rows) {
     const double change = std::fabs(row.r.packing_fraction - phi_ref);
     char label[32];
-    std::snprintf(label, sizeof label, "%g dt_ref", row.factor);
+    std::snprintf(label, sizeof label, "%g dt_{ref}", row.factor);
     t.add({num(row.factor * dt_ref), num(row.factor), num(row.factor * dt_ref / t_c), label,
            row.is_default ? "1" : "0", num(row.seconds), std::to_string(row.r.steps), yes_no(row.r.ok),
            num(row.r.packing_fraction), row.r.ok ? num(change) : "", num(row.r.max_overlap), num(row.r.kinetic),
@@ -305,13 +305,13 @@ void finish_bed(State& s, Output& out) {
        "set title 'Packing fraction of a settled bed of " + std::to_string(s.bed.n) +
            " beads against the time step'\n"
            "set logscale xy\nset format y '10^{%L}'\n"
-           "set xlabel 'wall time of the run (s, one thread)'\n"
+           "set xlabel 'CPU time of the run (s, one thread = wall time when idle)'\n"
            "set ylabel '|packing fraction - that at the finest dt|'\n"
-           "plot 'dt_bed.csv' using \"wall_s\":(column(\"abs_change\") > 0 ? column(\"abs_change\") : NaN) with "
+           "plot 'dt_bed.csv' using \"cpu_s\":(column(\"abs_change\") > 0 ? column(\"abs_change\") : NaN) with "
            "linespoints pointtype 7 title 'change of the packing fraction', \\\n"
-           "     '' using \"wall_s\":(column(\"abs_change\") > 0 ? column(\"abs_change\") : NaN):\"label\" with labels "
+           "     '' using \"cpu_s\":(column(\"abs_change\") > 0 ? column(\"abs_change\") : NaN):\"label\" with labels "
            "offset 0,1 notitle, \\\n"
-           "     '' using \"wall_s\":(column(\"is_default\") == 1 ? column(\"abs_change\") : NaN) with points "
+           "     '' using \"cpu_s\":(column(\"is_default\") == 1 ? column(\"abs_change\") : NaN) with points "
            "pointtype 6 pointsize 3 linewidth 2 linecolor rgb 'black' title 'default dt (reference step)', \\\n     " +
            std::string(band) + "\n");
 }

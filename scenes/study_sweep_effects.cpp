@@ -1,5 +1,5 @@
 // Sweep 3, effects: the settled bed with the scenes' effect set, and with one
-// effect switched on or off at a time: what each costs in wall time beside
+// effect switched on or off at a time: what each costs in CPU time beside
 // what it changes in the bed. Rows on scene files are in study_scene_rows.cpp.
 #include <cmath>
 #include <memory>
@@ -67,7 +67,7 @@ Sweep effects_sweep(const Options& o, const Rates& rates) {
   }
   sw.finish = [rows, bed](Output& out) {
     Table t{"effects",
-            {"case", "label", "effects", "wall_s", "wall_change_percent", "packing_fraction", "change",
+            {"case", "label", "effects", "cpu_s", "cpu_change_percent", "packing_fraction", "change",
              "kinetic_over_mgR", "max_overlap_over_R", "ok"},
             {}};
     const Row& base = rows->front();
@@ -87,12 +87,12 @@ Sweep effects_sweep(const Options& o, const Rates& rates) {
          "set title 'Effects on and off: settled bed of " + std::to_string(bed.n) +
              " beads (first bar: the scenes'' set rotation sliding rolling, the default)'\n"
              "set style fill solid 0.5 border -1\nset boxwidth 0.6\nset xtics rotate by -30 left\n"
-             "set bmargin 8\nset ylabel 'wall time of the run (s, one thread)'\n"
+             "set bmargin 8\nset ylabel 'CPU time of the run (s, one thread = wall time when idle)'\n"
              "set y2label 'packing fraction - that of the scenes'' set'\nset y2tics\nset ytics nomirror\n"
              "set yrange [0:*]\nset xrange [-0.6:" +
              std::to_string(rows->size()) +
              "-0.4]\n"
-             "plot 'effects.csv' using 0:\"wall_s\":xtic(stringcolumn(\"label\")) with boxes title 'wall time', \\\n"
+             "plot 'effects.csv' using 0:\"cpu_s\":xtic(stringcolumn(\"label\")) with boxes title 'CPU time', \\\n"
              "     '' using 0:\"change\" axes x1y2 with points pointtype 7 pointsize 1.8 linecolor rgb 'red' title "
              "'change of the packing fraction (right axis)'\n");
   };

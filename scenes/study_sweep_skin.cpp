@@ -1,4 +1,4 @@
-// Sweep 4, the neighbour skin: the wall time of a settling bed against the
+// Sweep 4, the neighbour skin: the CPU time of a settling bed against the
 // skin (the lists are rebuilt when a particle has moved half of it), and a
 // check that every skin gives bit for bit the state of a run that rebuilds
 // its lists every step: no contact is ever missed.
@@ -46,14 +46,14 @@ Sweep skin_sweep(const Options& o, const Rates& rates) {
     const double steps = spec.duration / bed_reference_dt(spec);
     char label[64];
     std::snprintf(label, sizeof label, s > 0 ? "skin %g R_min" : "rebuild every step", s);
-    sw.jobs.push_back({label, rates.bed * steps * spec.n * (s > 0 ? 1.0 : 2.5), [rows, k, spec](const Progress& p) {
+    sw.jobs.push_back({label, rates.bed * steps * spec.n * (s > 0 ? 1.0 : 4.0), [rows, k, spec](const Progress& p) {
                          Row& row = (*rows)[k];
                          row.seconds = timed([&] { row.r = run_bed(spec, p); });
                        }});
   }
   sw.finish = [rows](Output& out) {
     Table t{"skin",
-            {"skin_over_rmin", "skin", "is_default", "wall_s", "rebuilds", "steps", "steps_per_rebuild",
+            {"skin_over_rmin", "skin", "is_default", "cpu_s", "rebuilds", "steps", "steps_per_rebuild",
              "identical_to_every_step"},
             {}};
     const Row& every = rows->front();
@@ -83,11 +83,11 @@ Sweep skin_sweep(const Options& o, const Rates& rates) {
     plot(out, "skin",
          "set title 'Neighbour skin: cost of a settling bed (results bit for bit identical at every skin)'\n"
          "set logscale x\nset logscale y2\nset xlabel 'skin / smallest radius'\n"
-         "set ylabel 'wall time of the run (s, one thread)'\nset y2label 'list rebuilds'\nset y2tics\n"
+         "set ylabel 'CPU time of the run (s, one thread = wall time when idle)'\nset y2label 'list rebuilds'\nset y2tics\n"
          "set ytics nomirror\nset yrange [0:*]\n" +
              default_marker(kDefaultSkin, "default skin") +
-             "plot 'skin.csv' using (column(\"skin_over_rmin\") > 0 ? column(\"skin_over_rmin\") : NaN):\"wall_s\" "
-             "with linespoints pointtype 7 title 'wall time', \\\n"
+             "plot 'skin.csv' using (column(\"skin_over_rmin\") > 0 ? column(\"skin_over_rmin\") : NaN):\"cpu_s\" "
+             "with linespoints pointtype 7 title 'CPU time', \\\n"
              "     '' using (column(\"skin_over_rmin\") > 0 ? column(\"skin_over_rmin\") : NaN):\"rebuilds\" axes "
              "x1y2 with linespoints pointtype 5 title 'rebuilds (right axis)', \\\n     " +
              std::string(every_line) + "\n");

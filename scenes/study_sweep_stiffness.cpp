@@ -1,6 +1,6 @@
 // Sweep 2, stiffness: Young's modulus softened by decades (each run at its
 // own reference step) against the overlap it causes, what it changes in the
-// settled bed, and the wall time it saves.
+// settled bed, and the CPU time it saves.
 #include <cmath>
 #include <memory>
 
@@ -51,7 +51,7 @@ Sweep stiffness_sweep(const Options& o, const Rates& rates) {
   }
   sw.finish = [rows, bed](Output& out) {
     Table t{"stiffness",
-            {"young", "is_default", "dt", "steps", "wall_s", "speed_up", "max_overlap_over_R", "final_overlap_over_R",
+            {"young", "is_default", "dt", "steps", "cpu_s", "speed_up", "max_overlap_over_R", "final_overlap_over_R",
              "hertz_impact_overlap_over_R", "packing_fraction", "change", "kinetic_over_mgR", "ok"},
             {}};
     const Row& stiff = rows->front();
@@ -79,15 +79,15 @@ Sweep stiffness_sweep(const Options& o, const Rates& rates) {
              " beads, each E at its reference step)'\n"
              "set logscale x\nset logscale y\nset logscale y2\nset format x '10^{%L}'\n"
              "set xlabel 'Young modulus E (Pa)'\nset ylabel 'overlap / bead radius'\n"
-             "set y2label 'wall time of the run (s, one thread)'\nset y2tics\nset ytics nomirror\n" + marker +
+             "set y2label 'CPU time of the run (s, one thread = wall time when idle)'\nset y2tics\nset ytics nomirror\n" + marker +
              "plot 'stiffness.csv' using \"young\":\"max_overlap_over_R\" with linespoints pointtype 7 title "
              "'largest overlap during settling', \\\n"
              "     '' using \"young\":\"final_overlap_over_R\" with linespoints pointtype 5 title "
              "'largest overlap at rest', \\\n"
              "     '' using \"young\":\"hertz_impact_overlap_over_R\" with lines dashtype 2 title "
              "'Hertz overlap of the fall (spec 8)', \\\n"
-             "     '' using \"young\":\"wall_s\" axes x1y2 with linespoints pointtype 9 linecolor rgb 'black' title "
-             "'wall time (right axis)'\n");
+             "     '' using \"young\":\"cpu_s\" axes x1y2 with linespoints pointtype 9 linecolor rgb 'black' title "
+             "'CPU time (right axis)'\n");
     plot(out, "stiffness_bulk",
          "set title 'Softening the beads: the packing fraction of the settled bed'\n"
          "set logscale x\nset format x '10^{%L}'\n"

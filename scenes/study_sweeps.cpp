@@ -1,8 +1,10 @@
 #include "study_sweeps.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "input_error.hpp"
 #include "study_bed.hpp"
@@ -19,6 +21,17 @@ void Output::say(const std::string& line) {
 }
 
 double timed(const std::function<void()>& f) {
+  auto now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  };
+  const double t0 = now();
+  f();
+  return now() - t0;
+}
+
+double wall_timed(const std::function<void()>& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -31,8 +44,10 @@ Rates calibrate(const Options& o) {
   // it in contact, costs about 1.5 times as much per step (measured).
   bed.duration = 0.04;
   const double steps = std::round(bed.duration / bed_reference_dt(bed));
-  const double t_bed = timed([&] { run_bed(bed); });
+  double t_bed = 0;
+  const double wall = wall_timed([&] { t_bed = timed([&] { run_bed(bed); }); });
   r.bed = 1.5 * t_bed / (steps * bed.n);
+  r.load = std::max(1.0, wall / t_bed);
   BoxSpec box;
   box.n = o.quick ? 100 : 200;
   box.dt = box_contact_time(box) / 30;

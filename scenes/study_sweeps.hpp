@@ -20,6 +20,7 @@ struct Rates {
   double bed = 3e-7;          // per particle-step of a bed with friction and rotation
   double box = 5e-8;          // per particle-step of the frictionless box
   double impact = 2e-4;       // per impact (set-up dominated)
+  double load = 1;            // wall time over CPU time during the calibration (other work on the machine)
 };
 Rates calibrate(const Options& o);
 
@@ -55,7 +56,10 @@ Sweep scenes_sweep(const Options& o, const Rates& r);     // study_scene_rows.cp
 const std::vector<std::string>& sweep_names();
 Sweep make_sweep(const std::string& name, const Options& o, const Rates& r);
 
-// Wall-clock seconds of f().
+// CPU seconds of the calling thread in f(): the runs are on one thread, and
+// on a machine shared with other work this is the wall time it would take
+// alone. wall_timed: wall-clock seconds (runs on several threads).
 double timed(const std::function<void()>& f);
+double wall_timed(const std::function<void()>& f);
 
 }  // namespace tinydem::study
