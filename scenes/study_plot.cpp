@@ -65,14 +65,16 @@ void plot(Output& out, const std::string& name, const std::string& body) {
   write_file_atomically(out.dir + "/" + script, [&](std::FILE* f) {
     put(f, "# Made by tinydem study; run `gnuplot %s` in this directory to draw %s again.\n", script.c_str(),
         png.c_str());
-    put(f, "set terminal pngcairo size 1000,680 enhanced font 'Sans,11'\nset output %s\n", gp_quote(tmp).c_str());
+    // tinydem study sets `out` to a temporary name and renames the finished picture.
+    put(f, "set terminal pngcairo size 1000,680 enhanced font 'Sans,11'\nif (!exists(\"out\")) out = %s\nset output out\n",
+        gp_quote(png).c_str());
     put(f, "set datafile separator ','\nset grid\nset key below box\n%s", body.c_str());
   });
   out.files.push_back(out.dir + "/" + script);
   const std::string log = out.dir + "/" + name + ".log";
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!run_gnuplot(out.dir, {script}, log)) {
+  if (!run_gnuplot(out.dir, {"-e", "out = " + gp_quote(tmp), script}, log)) {
     std::ifstream in(log);
     std::string first;
     std::getline(in, first);
