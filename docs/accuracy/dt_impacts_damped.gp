@@ -1,0 +1,23 @@
+# Made by tinydem study; run `gnuplot dt_impacts_damped.gp` in this directory to draw dt_impacts_damped.png again.
+set terminal pngcairo size 1000,680 enhanced font 'Sans,11'
+if (!exists("out")) out = 'dt_impacts_damped.png'
+set output out
+set datafile separator ','
+set grid
+set key below box
+set title 'Damped impacts (e_n = 0.5), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa; mean error of 4 contact phases'
+set logscale xy
+set format y '10^{%L}'
+set xrange [*:1.2]
+set xlabel 'time step dt / Hertz contact time t_c (spec 8)'
+set ylabel 'relative error against the exact solution of the model'
+set arrow from 0.08491429332, graph 0 to 0.08491429332, graph 1 nohead dashtype 2 linewidth 2 linecolor rgb 'gray40' front
+set label 'default dt (reference step)' at 0.08491429332, graph 0.97 left offset 0.5, 0 textcolor rgb 'gray30' front
+plot 'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'wall normal e_n=0.5' ? column("err_contact_time") : NaN) with linespoints linestyle 7 title 'wall normal e_n=0.5: contact time (order 1.02)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'wall normal e_n=0.5' ? column("err_max_overlap") : NaN) with linespoints linestyle 8 title 'wall normal e_n=0.5: max overlap (order 0.98)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'wall normal e_n=0.5' ? column("err_restitution") : NaN) with linespoints linestyle 9 title 'wall normal e_n=0.5: restitution (order 0.94)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'pair normal e_n=0.5' ? column("err_contact_time") : NaN) with linespoints linestyle 10 title 'pair normal e_n=0.5: contact time (order 1.01)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'pair normal e_n=0.5' ? column("err_max_overlap") : NaN) with linespoints linestyle 11 title 'pair normal e_n=0.5: max overlap (order 1.00)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'pair normal e_n=0.5' ? column("err_restitution") : NaN) with linespoints linestyle 12 title 'pair normal e_n=0.5: restitution (order 0.98)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'wall oblique e_n=0.5' ? column("err_spin") : NaN) with linespoints linestyle 15 title 'wall oblique e_n=0.5: spin (order 1.14)', \
+     'dt_impacts.csv' using "dt_over_tc":(strcol("case") eq 'wall oblique e_n=0.5' ? column("err_tangential") : NaN) with linespoints linestyle 16 title 'wall oblique e_n=0.5: tangential (order 1.11)'
