@@ -115,7 +115,7 @@ void finish_impacts(State& s, Output& out) {
             {"case", "quantity", "exact_model", "closed_form", "closed_form_rel_diff", "unit"},
             {}};
   Table orders{"dt_orders", {"case", "quantity", "order", "points", "fitted_on", "blow_up_dt_over_tc"}, {}};
-  std::string elastic_plot, damped_plot;
+  std::string elastic_plot, damped_plot, cost_plot;
   int style = 1;
   for (std::size_t c = 0; c < s.cases.size(); ++c) {
     const ImpactCase& ic = s.cases[c];
@@ -170,17 +170,23 @@ void finish_impacts(State& s, Output& out) {
       std::snprintf(line, sizeof line, "dt: %s, %s: %s on dt <= t_c/50, blows up at dt = %s t_c", ic.name.c_str(),
                     kQuantities[q].c_str(), order_text(f).c_str(), num(blow_up).c_str());
       out.say(line);
-      char plot_line[512];
-      std::snprintf(plot_line, sizeof plot_line,
-                    "%s'dt_impacts.csv' using \"dt_over_tc\":(strcol(\"case\") eq %s ? column(\"err_%s\") : NaN) "
-                    "with linespoints linestyle %d title %s",
-                    "", gp_quote(ic.name).c_str(), kQuantities[q].c_str(), style,
-                    gp_quote(ic.name + ": " + spaced(kQuantities[q]) + " (" + order_text(f) + ")").c_str());
-      std::string& target = elastic ? elastic_plot : damped_plot;
-      target += (target.empty() ? "plot " : ", \\\n     ") + std::string(plot_line);
+      auto series = [&](const char* x) {
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "'dt_impacts.csv' using \"%s\":(strcol(\"case\") eq %s ? column(\"err_%s\") : NaN) "
+                      "with linespoints linestyle %d title %s",
+                      x, gp_quote(ic.name).c_str(), kQuantities[q].c_str(), style,
+                      gp_quote(ic.name + ": " + spaced(kQuantities[q]) + " (" + order_text(f) + ")").c_str());
+        return std::string(text);
+      };
+      auto append = [](std::string& target, const std::string& line) {
+        target += (target.empty() ? "plot " : ", \\\n     ") + line;
+      };
+      append(elastic ? elastic_plot : damped_plot, series("dt_over_tc"));
+      // The cost figure: the wall cases' contact time, restitution and spin.
+      if (ic.spec.wall && (q == 0 || q == 2 || q == 3)) append(cost_plot, series("cpu_s"));
       ++style;
     }
-    const double R = ic.spec.R;
     if (!ic.oblique) {
       ref.add({ic.name, "contact_time", num(ex.contact_time), elastic ? num(t_c) : "",
                elastic ? num(rel(t_c, ex.contact_time)) : "", "s"});
@@ -195,7 +201,6 @@ void finish_impacts(State& s, Output& out) {
       ref.add({ic.name, "tangential", num(ex.tangential), num(closed_tangential(ic.spec)),
                num(rel(closed_tangential(ic.spec), ex.tangential)), "m/s"});
     }
-    (void)R;
   }
   for (const Table* tab : {&t, &ref, &orders}) out.files.push_back(tab->write(out.dir));
   if (!out.gnuplot) return;
@@ -210,6 +215,12 @@ void finish_impacts(State& s, Output& out) {
        "set title 'Elastic impacts (e_n = 1), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa; mean error of 4 contact phases'\n" + axes + elastic_plot + "\n");
   plot(out, "dt_impacts_damped",
        "set title 'Damped impacts (e_n = 0.5), R = 2 mm, v_n = 1 m/s, E = 1e7 Pa; mean error of 4 contact phases'\n" + axes + damped_plot + "\n");
+  plot(out, "dt_impacts_cost",
+       "set title 'Impacts on a wall: error against the CPU time of one impact (dt from t_c to t_c/1000)'\n"
+       "set logscale xy\nset format y '10^{%L}'\n"
+       "set xlabel 'CPU time of one impact (s, one thread; the set-up of a World dominates above t_c/50)'\n"
+       "set ylabel 'relative error against the exact solution of the model'\n" +
+           cost_plot + "\n");
 }
 
 void finish_box(State& s, Output& out) {

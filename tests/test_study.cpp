@@ -226,7 +226,7 @@ TEST_CASE("tinydem study --quick writes the tables and plots; bad flags exit 2",
   CHECK_THAT(slurp(fs::path(out) / "skin.csv"), !Catch::Contains(",no"));  // every skin identical
   CHECK_THAT(r.out, Catch::Contains("no missed contact"));
   if (std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0)
-    for (const char* name : {"dt_impacts_elastic", "dt_impacts_damped", "dt_energy", "dt_bed", "stiffness_overlap",
+    for (const char* name : {"dt_impacts_elastic", "dt_impacts_damped", "dt_impacts_cost", "dt_energy", "dt_bed", "stiffness_overlap",
                              "stiffness_bulk", "effects", "skin", "dials"}) {
       const fs::path png = fs::path(out) / (std::string(name) + ".png");
       INFO(png);
