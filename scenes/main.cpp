@@ -22,6 +22,8 @@ const char* const kUsage =
     "  check-mesh FILE [--radius R] [--particle-radius r] [--travel d]\n"
     "      check an OFF/STL/OBJ/PLY mesh: degenerate faces, self-intersections, orientation, thin faces\n"
     "      (R: element radius, r: smallest particle radius, d: largest step travel, all m); exit 1 on errors\n"
+    "  study [--out DIR] [--quick] [--only dt,stiffness,effects,skin,dials,scenes]\n"
+    "      accuracy against cost: CSV tables and PNG plots in DIR (default out/study; docs/accuracy.md)\n"
     "  scenes      list the built-in scenes\n"
     "  help        this text\n";
 
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return tinydem::cli_compare(args);
     if (command == "movie") return tinydem::cli_movie(args);
     if (command == "check-mesh") return tinydem::cli_check_mesh(args);
+    if (command == "study") return tinydem::cli_study(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
