@@ -6,7 +6,8 @@
 # but the later parts still run:
 #   1. build/ (Release) and its ctest, as before;
 #   2. build-asan/ (-DTINYDEM_SANITIZE=ON, RelWithDebInfo: address and
-#      undefined-behaviour sanitizers) and its ctest;
+#      undefined-behaviour sanitizers) and its ctest, without the long runs of
+#      the built-in scenes (tests named "scene ...", run in the Release build);
 #   3. the fuzz targets (scripts/fuzz.sh): 20 s each, 300 s each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
@@ -22,9 +23,11 @@ done
 bash scripts/deps.sh
 
 passed=0 failed=0
-# Runs ctest in directory $1, shows its output, and adds its counts.
+# Runs ctest in directory $1 (further arguments go to ctest), shows its
+# output, and adds its counts.
 run_ctest() {
   local dir=$1 log rc=0
+  shift
   log=$(mktemp)
   (
     cd "$dir"
@@ -32,7 +35,7 @@ run_ctest() {
     # wait passively do not steal the cores the other test needs.
     export OMP_WAIT_POLICY=passive
     if [ "$long" = 1 ]; then export TINYDEM_LONG=1; fi
-    ctest --output-on-failure -j2
+    ctest --output-on-failure -j2 "$@"
   ) 2>&1 | tee "$log" || rc=$?
   # "100% tests passed, 0 tests failed out of 64"
   local line total bad
@@ -79,7 +82,7 @@ if cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebI
   took "the sanitizer build"
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0} \
-    run_ctest build-asan || status=1
+    run_ctest build-asan -E '^scene ' || status=1  # the built-in scene runs: minutes each under the sanitizers
 else
   tail -30 build-asan/build.log >&2 || true
   echo "test.sh: the sanitizer build in build-asan/ failed (log: build-asan/build.log)" >&2
