@@ -65,11 +65,23 @@ bool World::is_free(const Vec3& x, double R) const {
   }
   for (std::size_t j = first_unbinned; j < p_.size(); ++j)
     if (overlaps(j)) return false;
-  for (const Element& e : mesh_.elements) {
-    if (!mesh_.groups[e.group].active) continue;
+  auto touches = [&](const Element& e) {
     const double reach = R + e.radius;
-    if (norm2(x - closest_point(e, x)) < reach * reach) return false;
+    return norm2(x - closest_point(e, x)) < reach * reach;
+  };
+  // The element bins list every element in each cell within its radius +
+  // r_max + skin: a sphere no larger than r_max + skin that touches an
+  // element finds it in its own cell, while the mesh is as it was binned.
+  const bool binned_mesh = rebuilds_ > 0 && !mesh_dirty_ && (cfg_.effects & kMesh) && R <= binned_r_max_ + cfg_.skin &&
+                           cfg_.domain.contains(x) && element_bins_.start.size() == std::size_t(grid_.count()) + 1;
+  if (binned_mesh) {
+    const std::int64_t c = grid_.index(x);
+    for (std::uint32_t k = element_bins_.start[c]; k < element_bins_.start[c + 1]; ++k)
+      if (touches(mesh_.elements[element_bins_.items[k]])) return false;
+    return true;
   }
+  for (const Element& e : mesh_.elements)
+    if (mesh_.groups[e.group].active && touches(e)) return false;
   return true;
 }
 
