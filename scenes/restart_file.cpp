@@ -12,7 +12,7 @@ namespace tinydem {
 
 namespace {
 
-constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '2'};
+constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '3'};
 
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -52,6 +52,7 @@ struct Writer {
     put(g.velocity);
     put(g.angular_velocity);
     put(std::uint8_t(g.active));
+    put(std::int8_t(g.sides));
   }
   void put(const PairList& l) {
     put(l.start);
@@ -120,6 +121,10 @@ struct Reader {
     std::uint8_t active = 0;
     get(active);
     g.active = active != 0;
+    std::int8_t sides = 0;
+    get(sides);
+    if (sides < -1 || sides > 1) fail("has a mesh group of unknown sides");
+    g.sides = sides;
   }
   void get(PairList& l) {
     get(l.start);

@@ -368,7 +368,7 @@ std::pair<std::string, const toml::node*> group_name(const Reader& r, const Sect
 void read_builder_entry(const Reader& r, const Section& s, const toml::node& builder_node, Scene& scene) {
   const std::string builder = r.string(builder_node, s.name + ".builder");
   const auto [name, name_node] = group_name(r, s, scene);
-  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group", "accept"});
+  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group", "accept", "sides"});
   const std::vector<BuiltPart> parts = build(builder, args);
   args.check_all_used(builder);
   for (const BuiltPart& part : parts) {
@@ -408,8 +408,13 @@ void read_mesh_elements(const Reader& r, const Section& s, Scene& scene);
 
 void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
   const std::vector<std::string> accept = read_accept(r, s);
+  // sides: which side of the faces the particles are on ("both": thin sheets).
+  const std::string sides = choice(r, s, "sides", {"both", "front", "back"}, "both");
+  const std::size_t first = scene.mesh.groups.size();
   read_mesh_elements(r, s, scene);
   scene.group_accepts.resize(scene.mesh.groups.size(), accept);
+  for (std::size_t g = first; g < scene.mesh.groups.size(); ++g)
+    scene.mesh.groups[g].sides = sides == "front" ? 1 : sides == "back" ? -1 : 0;
 }
 
 void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
@@ -420,7 +425,7 @@ void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
     read_builder_entry(r, s, *builder, scene);
     return;
   }
-  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group", "accept"});
+  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group", "accept", "sides"});
   const int group = static_cast<int>(scene.mesh.groups.size());
   const double radius = r.number(s, "radius", kNonNegative, 0.0);
   const toml::node* shape = r.find(s, "shape", false);

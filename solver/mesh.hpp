@@ -28,6 +28,10 @@ struct MeshGroup {
   Vec3 velocity;        // of the centre, m/s
   Vec3 angular_velocity;  // rad/s, world frame
   bool active = true;   // removed groups take no part in contacts
+  // Which side of its faces particles belong on: 0 both (a thin sheet);
+  // +1 the side the face normals point to, -1 the other (a container's
+  // walls). A centre pushed through a one-sided face is pushed back out.
+  std::int8_t sides = 0;
 };
 
 struct Mesh {

@@ -38,6 +38,22 @@ inline bool mesh_touch(const Vec3& x, double R, const Element& e, MeshTouch& t) 
   return true;
 }
 
+// A face of a one-sided group (MeshGroup::sides), n_side its normal towards
+// the particles' side: a centre pushed through the face, behind its plane
+// but over the face, has the face's projection as its closest point and
+// would get the normal pointing out of the container. It is pushed back
+// along n_side instead, by the overlap measured from the plane. Edge and
+// vertex touches keep their geometry.
+inline void one_sided_geometry(const Vec3& x, double R, double R_e, const Vec3& n_side, MeshTouch& t) {
+  const Vec3 d = x - t.c;
+  const double s = dot(d, n_side);
+  if (s >= 0 || norm2(d - s * n_side) > 1e-18 * R * R) return;  // its own side, or a border touch
+  t.g.n = n_side;
+  t.g.delta = R + R_e - s;
+  t.g.r_i = std::max(0.0, R - 0.5 * t.g.delta);
+  t.g.r_j = std::max(0.0, R_e - 0.5 * t.g.delta);
+}
+
 // Sets covered_by on the ghosts among t[0..n) and returns how many touches
 // are kept. Elements form one surface when they share a group and a radius;
 // tol is the distance under which two points are one.

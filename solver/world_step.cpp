@@ -177,6 +177,8 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
       mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
       continue;
     }
+    if (const int sides = mesh_.groups[el.group].sides; sides != 0 && norm2(face_n_[e]) > 0)
+      one_sided_geometry(x_i, R_i, el.radius, double(sides) * face_n_[e], t);
     t.k = k;
     t.e = e;
     t.covered_by = -1;

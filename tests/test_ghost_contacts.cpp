@@ -143,3 +143,41 @@ TEST_CASE("a genuine corner: a sphere in a V groove touches both faces", "[ghost
   }
   CHECK(w.energies().contacts == 2);
 }
+
+// A one-sided face (MeshGroup::sides) pushes a centre that got behind it
+// back to its own side; a two-sided one pushes it on through.
+TEST_CASE("a one-sided floor pushes a centre that is behind it back up", "[ghost]") {
+  for (const int sides : {0, 1}) {
+    CAPTURE(sides);
+    Mesh m;
+    m.groups.push_back({});
+    m.groups[0].sides = std::int8_t(sides);
+    Element floor;
+    floor.shape = Shape::Rectangle;
+    floor.v = {Vec3{-1, -1, 0}, Vec3{1, -1, 0}, Vec3{1, 1, 0}, Vec3{-1, 1, 0}};  // normal +z
+    m.elements.push_back(floor);
+    WorldConfig c;
+    c.material = {1000, 1e6, 0.3, 0.5};
+    c.wall = c.material;
+    c.wall.young = std::numeric_limits<double>::infinity();
+    c.dt = 1e-6;
+    c.gravity = {};
+    c.effects = kMesh;
+    c.domain = {{-2, -2, -2}, {2, 2, 2}};
+    World w(c, m);
+    const double R = 0.01;
+    w.add_particle({0.1, 0.2, -0.3 * R}, R);  // centre 0.3 R below the floor
+    w.step();
+    const double vz = w.particles().v[0].z;
+    if (sides == 1) {
+      CHECK(vz > 0);
+      // The overlap is measured from the plane: delta = R + 0.3 R, the
+      // rigid-wall Hertz force 4/3 E* sqrt(R) delta^1.5 over one step.
+      const double E_star = c.material.young / (1 - 0.3 * 0.3), delta = 1.3 * R;
+      const double F = 4.0 / 3.0 * E_star * std::sqrt(R) * std::pow(delta, 1.5);
+      CHECK(vz == Approx(F * w.particles().inv_m[0] * c.dt).epsilon(0.05));  // damping adds a little
+    } else {
+      CHECK(vz < 0);
+    }
+  }
+}

@@ -121,7 +121,11 @@ class Monitor {
       for (int c = 0; c < 3; ++c) out = std::max({out, container_.lo[c] - x[c], x[c] - container_.hi[c]});
       if (out > worst_outside_) {
         worst_outside_ = out;
-        if (out > kTiny && outside_step_ < 0) outside_step_ = step;
+        if (out > kTiny && outside_step_ < 0) {
+          outside_step_ = step;
+          outside_at_ = x;
+          outside_v_ = p.v[i];
+        }
       }
       worst_speed_ = std::max(worst_speed_, norm(p.v[i]));
     }
@@ -169,6 +173,8 @@ class Monitor {
   double worst_speed() const { return worst_speed_; }
   std::int64_t nonfinite_step() const { return nonfinite_step_; }
   std::int64_t outside_step() const { return outside_step_; }
+  const Vec3& outside_at() const { return outside_at_; }
+  const Vec3& outside_v() const { return outside_v_; }
   std::int64_t count_step() const { return count_step_; }
   std::int64_t samples() const { return samples_; }
 
@@ -179,6 +185,7 @@ class Monitor {
   double E0_ = 0, running_min_ = 0, last_E_ = 0;
   double max_rise_ = 0, max_rise_over_min_ = 0, max_abs_error_ = 0;
   std::int64_t max_rise_step_ = -1;
+  Vec3 outside_at_, outside_v_;  // the first particle found outside, where and how fast
   double worst_q_ = 0, worst_outside_ = 0, max_overlap_ = 0, worst_speed_ = 0;
   std::int64_t nonfinite_step_ = -1, outside_step_ = -1, count_step_ = -1, samples_ = 0;
 };
@@ -188,7 +195,9 @@ inline void check_invariants(const Monitor& m, double energy_tol, const char* la
   INFO(label);
   INFO("samples " << m.samples() << ", first non-finite step " << m.nonfinite_step() << ", worst ||q|-1| "
                   << m.worst_q() << ", worst distance outside the container " << m.worst_outside()
-                  << " m (first at step " << m.outside_step() << "), count mismatch at step " << m.count_step());
+                  << " m (first at step " << m.outside_step() << ", at (" << m.outside_at().x << ", " << m.outside_at().y
+                  << ", " << m.outside_at().z << ") moving (" << m.outside_v().x << ", " << m.outside_v().y << ", "
+                  << m.outside_v().z << ")), count mismatch at step " << m.count_step());
   INFO("energy: E0 = " << m.E0() << " J, scale " << m.scale() << " J, largest rise " << m.max_rise()
                        << " of the scale at step " << m.max_rise_step() << " (bound " << energy_tol
                        << "), largest rise over the running minimum " << m.max_rise_over_min()

@@ -10,22 +10,24 @@ using namespace tinydem::test;
 using namespace tinydem::stability;
 
 
-// FAILS: near the end of the settling one small bead (id 7) leaves the
-// container: squeezed against a zero-thickness wall by beads 1000 times
-// heavier (Hertz overlap under one of them ~70% of the small radius), it
-// spins up to ~1000 rad/s and climbs out over the wall at 0.17 m/s. The same
-// happens with other seeds (13, 14 of add_random_particles) under both Coulomb
-// reset rules, so it is not the reset: walls are two-sided, and a bead whose
-// centre is pushed across a wall's plane is expelled on the wrong side.
-// Needs one-sided walls (or a thickness) for deep overlaps: open in issue 6.
-TEST_CASE("stability: a bed with a 1:10 radius ratio (1:1000 mass ratio) settles in a box",
-          "[stability][!mayfail]") {
+// In an open box one small bead (seeds 5, 13 and 14 of add_random_particles
+// alike) is squeezed out from under a bead 1000 times heavier, up along a
+// wall and over its top, moving up at 0.18 m/s 6 mm above the rim: a
+// watermelon-seed ejection paid for by the big beads' fall (the total
+// energy never rises above its start). It is physics, not a numerical
+// escape, so the container here is closed (a lid at hi.z). The walls are
+// one-sided as well (MeshGroup::sides): a centre pushed through a wall
+// would be pushed back in (tests/test_ghost_contacts.cpp); with the lid the
+// bed stays in with two-sided walls too, for all three seeds.
+TEST_CASE("stability: a bed with a 1:10 radius ratio (1:1000 mass ratio) settles in a box", "[stability]") {
   const Material m = test_material(0.5, 0.3);
   WorldConfig c = test_config(m, 0.0);  // dt = 0: the reference step of the smallest radius
   c.gravity = {0, 0, -9.81};
   const Vec3 lo{0, 0, 0}, hi{0.03, 0.03, 0.06};
   c.domain = {{-0.01, -0.01, -0.01}, {0.04, 0.04, 0.1}};
-  World w(c, open_box(lo, hi));
+  Mesh box = closed_box(lo, hi);
+  box.groups[0].sides = 1;  // normals inwards: a bead pushed into a wall is pushed back in
+  World w(c, box);
   const double R_big = 0.004, R_small = 0.0004;
   add_random_particles(w, 6, {{0, 0, 0.005}, {0.03, 0.03, 0.05}}, R_big, R_big, 0.0, 3);
   add_random_particles(w, 300, {{0, 0, 0.005}, {0.03, 0.03, 0.05}}, R_small, R_small, 0.0, 5);
@@ -39,7 +41,7 @@ TEST_CASE("stability: a bed with a 1:10 radius ratio (1:1000 mass ratio) settles
   }
   REQUIRE(m_max / m_min == Approx(1000));
 
-  Monitor mon(w, open_box_container(lo, hi), energy_scale(w, lo.z));
+  Monitor mon(w, {lo, hi}, energy_scale(w, lo.z));
   mon.run(w, std::llround(0.2 / w.dt()));  // 0.2 s: the fall and the settling
   check_invariants(mon, kEnergyBound, "1:10 radius bed");
   CHECK(w.removed() == 0);
@@ -87,7 +89,7 @@ TEST_CASE("stability: a bed with a 1:1000 density contrast at equal radii settle
   }
   REQUIRE(m_heavy / m_light == Approx(contrast));
 
-  Monitor mon(w, open_box_container(lo, hi), energy_scale(w, lo.z));
+  Monitor mon(w, {lo, hi}, energy_scale(w, lo.z));
   mon.run(w, std::llround(0.12 / w.dt()));
   check_invariants(mon, kEnergyBound, "1:1000 mass contrast");
   CHECK(w.removed() == 0);
