@@ -1,6 +1,9 @@
 // tinydem command line: dispatches to one function per subcommand (cli_*.cpp).
 // Bad input of any kind ends with one line on stderr and exit code 2.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 
@@ -27,9 +30,22 @@ const char* const kUsage =
     "  scenes      list the built-in scenes\n"
     "  help        this text\n";
 
+// OpenMP threads that spin while they wait take the core from the thread
+// they wait for whenever the machine has other work: a 2-thread run at a
+// load of 4 drops from 16.7 to 1.4 million particle-steps per second with
+// libgomp's default (docs/performance.md). The policy is read when the
+// runtime loads, before main, so tinydem starts itself again once with
+// OMP_WAIT_POLICY=passive, unless the caller chose a policy.
+void wait_passively(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  ::execv("/proc/self/exe", argv);  // returns only if it failed: run on as we are
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  wait_passively(argv);
   if (argc < 2) {  // bad input too: one line, like every other error
     std::fputs("tinydem: expected a command: run, scenes or help (try: tinydem help)\n", stderr);
     return 2;
