@@ -32,6 +32,9 @@ class Probe {
 };
 
 std::unique_ptr<Probe> make_probe(const MeasureSpec& spec);
+
+// Least-squares slope of y against x; NaN for fewer than two distinct x.
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y);
 std::unique_ptr<Probe> make_flow_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_repose_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_rolling_probe(const MeasureSpec& spec);

@@ -9,20 +9,6 @@ namespace tinydem {
 
 namespace {
 
-// Least-squares slope of y against x.
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = double(x.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    sx += x[k];
-    sy += y[k];
-    sxx += x[k] * x[k];
-    sxy += x[k] * y[k];
-  }
-  const double d = n * sxx - sx * sx;
-  return x.size() >= 2 && d > 0 ? (n * sxy - sx * sy) / d : std::numeric_limits<double>::quiet_NaN();
-}
-
 class FlowProbe : public Probe {
  public:
   explicit FlowProbe(const MeasureSpec& s) : spec_(s) {}
@@ -60,7 +46,7 @@ class FlowProbe : public Probe {
           t.push_back(rows[k][1]);
           m.push_back(rows[k][3]);
         }
-      return slope(t, m);
+      return least_squares_slope(t, m);
     };
     return {{"", "passed", peak_count, "particles"},
             {"", "passed_mass", peak, "kg"},

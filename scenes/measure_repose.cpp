@@ -69,15 +69,7 @@ Heap measure_heap(const Particles& p, const MeasureSpec& spec) {
     }
   }
   if (r.size() < 3) return h;
-  double sr = 0, sz = 0, srr = 0, srz = 0;
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    sr += r[k];
-    sz += z[k];
-    srr += r[k] * r[k];
-    srz += r[k] * z[k];
-  }
-  const double n = double(r.size());
-  const double slope = (n * srz - sr * sz) / (n * srr - sr * sr);
+  const double slope = least_squares_slope(r, z);
   h.angle = std::atan(-slope) * 180 / M_PI;
   return h;
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "input_errors.hpp"
 #include "scenes/builder_args_toml.hpp"
 #include "scenes/builders.hpp"
 #include "scenes/input_error.hpp"
@@ -54,22 +55,7 @@ std::string error_of(const std::string& builder, const std::string& keys) {
   return {};
 }
 
-template <class F>
-std::string error_of_call(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("expected an InputError");
-  return {};
-}
-
-void check_message(const std::string& message, const std::vector<std::string>& parts) {
-  CAPTURE(message);
-  CHECK(message.find('\n') == std::string::npos);
-  for (const std::string& p : parts) CHECK_THAT(message, Contains(p));
-}
+using tinydem_test::check_message;
 
 std::string num(double x) {
   char buf[32];
@@ -600,8 +586,8 @@ TEST_CASE("builders take their parameters through any BuilderArgs", "[builders]"
   CHECK(parts[0].elements[1].radius == 0.002);
   CHECK(area({parts[0].elements[0]}) == Approx(0.03 * std::hypot(0.4, 0.2)).epsilon(1e-12));
   args.numbers["rail_radius"] = -1;
-  check_message(error_of_call([&] { build("track", args); }), {"rail_radius", "> 0"});
-  check_message(error_of_call([&] { build("spiral", args); }), {"builder", "unknown builder 'spiral'", "bend"});
+  check_message(tinydem_test::input_error([&] { build("track", args); }), {"rail_radius", "> 0"});
+  check_message(tinydem_test::input_error([&] { build("spiral", args); }), {"builder", "unknown builder 'spiral'", "bend"});
   CHECK(builder_names() ==
         std::vector<std::string>{"revolution", "hourglass", "funnel", "silo", "box", "plate", "disc", "track", "bend"});
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "input_errors.hpp"
 #include "scenes/input_error.hpp"
 #include "scenes/particle_table.hpp"
 #include "scenes/scene.hpp"
@@ -28,23 +29,8 @@ namespace {
 
 using tinydem_test::TempDir;
 
-// The message of the InputError that f throws (a test failure if it throws none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("expected an InputError");
-  return {};
-}
-
-void check_message(const std::string& message, const std::vector<std::string>& parts) {
-  CAPTURE(message);
-  CHECK(message.find('\n') == std::string::npos);
-  for (const std::string& p : parts) CHECK_THAT(message, Contains(p));
-}
+using tinydem_test::check_message;
+using tinydem_test::input_error;
 
 // Replaces the first `from` in text (which must be there) by `to`.
 std::string with(std::string text, const std::string& from, const std::string& to) {
