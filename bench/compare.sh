@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The performance issue's benchmark, tinydem against LIGGGHTS side by side.
 #
-#   bench/compare.sh [--repeats N] [--steps N] [--quick] [--no-liggghts] [--no-100k] [--out DIR]
+#   bench/compare.sh [--repeats N] [--steps N] [--quick] [--no-liggghts] [--no-100k] [--effects-only] [--out DIR]
 #
 # Runs the settling benchmark (bench/bench_settle.cpp and its LIGGGHTS twin
 # bench/liggghts/settle.in: the same lattice, radii, walls, material, time
@@ -18,13 +18,14 @@
 # ratio = tinydem / LIGGGHTS, per repeat (runs next to each other), min-max.
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
 # --quick (= --repeats 1 --steps 1000), --no-liggghts (tinydem only),
-# --no-100k (skip the 100,000-sphere runs), --out DIR (raw results and the
+# --no-100k (skip the 100,000-sphere runs), --effects-only (only the effect
+# and size runs of tinydem), --out DIR (raw results and the
 # LIGGGHTS working files; default a temporary directory).
 # Installs liggghts and openmpi-bin with apt-get when they are missing
 # (Debian; as root or through sudo). Builds bench_settle in $BUILD (default build/).
 set -euo pipefail
 
-repeats=3 steps=5000 liggghts=1 big=1 out=""
+repeats=3 steps=5000 liggghts=1 big=1 cases_on=1 out=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --repeats) repeats="$2"; shift 2 ;;
@@ -32,6 +33,7 @@ while [ $# -gt 0 ]; do
     --quick) repeats=1 steps=1000; shift ;;
     --no-liggghts) liggghts=0; shift ;;
     --no-100k) big=0; shift ;;
+    --effects-only) cases_on=0 liggghts=0; shift ;;
     --out) out="$2"; shift 2 ;;
     -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -63,14 +65,14 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 
 # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
-#   CASE code threads particles settle bed rss
+#   CASE code threads particles settle bed rss contacts rebuilds
 tinydem() {
   local case_="$1" threads="$2"; shift 2
   local line
   line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
   echo "$line" | awk -v c="$case_" -v t="$threads" '{
     for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
-    printf "%s\ttinydem\t%s\t%s\t%s\t%s\t%s\n", c, t, v["particles"], v["settle"], v["bed"], v["rss"] }' >> "$results"
+    printf "%s\ttinydem\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
 }
 
 # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
@@ -82,7 +84,7 @@ liggghts_run() {
   echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" '
     /^Loop time of/ { t[++n] = $4; steps = $9; atoms = $12 }
     END { if (n < 2) exit 1
-          printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
+          printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\t-\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
 }
 
 # prepare CASE NX NY NZ [options]: the LIGGGHTS working directory of a case.
@@ -93,17 +95,20 @@ prepare() {
   "$bench" "$1" "$2" "$3" 1 "${@:4}" --liggghts "$dir" >/dev/null
 }
 
-cases=("10k 20 20 25 1.5e-4")
-[ "$big" = 1 ] && cases+=("100k 50 50 40 1.5e-4")
-cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
+cases=()
+if [ "$cases_on" = 1 ]; then
+  cases=("10k 20 20 25 1.5e-4")
+  [ "$big" = 1 ] && cases+=("100k 50 50 40 1.5e-4")
+  cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
+fi
 
 echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=$OMP_WAIT_POLICY); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-for c in "${cases[@]}"; do
+for c in "${cases[@]+"${cases[@]}"}"; do
   read -r name nx ny nz dt extra <<< "$c"
   [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
 done
 for ((r = 1; r <= repeats; ++r)); do
-  for c in "${cases[@]}"; do
+  for c in "${cases[@]+"${cases[@]}"}"; do
     read -r name nx ny nz dt extra <<< "$c"
     for t in 1 2; do
       echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
@@ -135,6 +140,7 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
     v["settle", c, code, t, k] = $5; v["bed", c, code, t, k] = $6
     upd("settle" SUBSEP c SUBSEP code SUBSEP t, $5); upd("bed" SUBSEP c SUBSEP code SUBSEP t, $6)
     if ($7 != "-") rss[c, t] = ($7 > rss[c, t]) ? $7 : rss[c, t]
+    if ($8 != "-") { contacts[c] = $8; rebuilds[c] = $9 }
     if (!(c in seen)) { seen[c] = 1; order[++nc] = c }
   }
   END {
@@ -160,13 +166,14 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
         print line " |"
       }
     }
-    printf "\nCost of each effect: tinydem, 1 thread, 10,000 spheres (all effects on, drag with water viscosity)\n\n"
-    printf "| effects | settling | bed |\n|---|---|---|\n"
+    printf "\nCost of each effect: tinydem, 1 thread, 10,000 spheres (all effects on, drag with water viscosity).\n"
+    printf "Without rolling or sliding friction the columns of the lattice collapse: more contacts, more work.\n\n"
+    printf "| effects | settling | bed | contacts at the end | list builds |\n|---|---|---|---|---|\n"
     for (i = 1; i <= nc; ++i) {
       c = order[i]
       if (c !~ /^effects/) continue
       name = c; sub(/^effects-/, "", name); sub(/all-but-none/, "all", name); gsub(/-/, " ", name)
-      printf "| %s | %s | %s |\n", name, range(lo["settle", c, "tinydem", 1], hi["settle", c, "tinydem", 1]), range(lo["bed", c, "tinydem", 1], hi["bed", c, "tinydem", 1])
+      printf "| %s | %s | %s | %s | %s |\n", name, range(lo["settle", c, "tinydem", 1], hi["settle", c, "tinydem", 1]), range(lo["bed", c, "tinydem", 1], hi["bed", c, "tinydem", 1]), contacts[c], rebuilds[c]
     }
     printf "\nTime per particle-step, tinydem, 1 thread, bed phase (best of the repeats)\n\n"
     printf "| spheres | ns per particle-step |\n|---|---|\n"
