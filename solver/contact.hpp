@@ -155,10 +155,8 @@ inline double contact_elastic_energy(const ContactGeometry& g, const ContactLaw&
   return 0.4 * k_n * g.delta * g.delta + 0.5 * k_s * norm2(u_s) + 0.5 * k_n * norm2(u_r) + 0.5 * k_s * u_t * u_t;
 }
 
-// Geometry of particle i against a body at c with radius R_j (a particle
-// centre, or the closest point of a mesh element). Returns false when they
-// do not touch. Coincident centres get the normal fallback_n (never NaN).
-// For d = x_i - c with dist2 = |d|^2 < (R_i + R_j)^2: n, delta and the lever arms.
+// For d = x_i - c with dist2 = |d|^2 < (R_i + R_j)^2: n, delta and the
+// lever arms. Coincident centres get the normal fallback_n (never NaN).
 inline void touching_geometry(const Vec3& d, double dist2, double R_i, double R_j, const Vec3& fallback_n,
                               ContactGeometry& g) {
   const double dist = std::sqrt(dist2);
@@ -169,6 +167,9 @@ inline void touching_geometry(const Vec3& d, double dist2, double R_i, double R_
   g.r_j = R_j - 0.5 * g.delta;
 }
 
+// Geometry of particle i against a body at c with radius R_j (a particle
+// centre, or the closest point of a mesh element). Returns false when they
+// do not touch.
 inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& fallback_n,
                              ContactGeometry& g) {
   const Vec3 d = x_i - c;
