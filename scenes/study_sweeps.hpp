@@ -50,7 +50,7 @@ Sweep stiffness_sweep(const Options& o, const Rates& r);  // study_sweep_stiffne
 Sweep effects_sweep(const Options& o, const Rates& r);    // study_sweep_effects.cpp
 Sweep skin_sweep(const Options& o, const Rates& r);       // study_sweep_skin.cpp
 Sweep dials_sweep(const Options& o, const Rates& r);      // study_sweep_dials.cpp
-Sweep scenes_sweep(const Options& o, const Rates& r);     // study_scene_rows.cpp: rows on scene files
+Sweep scenes_sweep(const Options& o, const Rates& r);     // study_sweep_scenes.cpp: rows on scene files
 
 // The sweeps in the order they run, by name: dt, stiffness, effects, skin, dials, scenes.
 const std::vector<std::string>& sweep_names();

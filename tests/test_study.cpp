@@ -223,6 +223,7 @@ TEST_CASE("tinydem study --quick writes the tables and plots; bad flags exit 2",
     CHECK(std::count(text.begin(), text.end(), '\n') >= (std::string(name) == "scenes" ? 1 : 3));
   }
   CHECK(fs::is_regular_file(fs::path(out) / "summary.txt"));
+  CHECK_THAT(slurp(fs::path(out) / "scenes.csv"), Catch::Contains("marble_run") && Catch::Contains("spin ratio"));
   CHECK_THAT(slurp(fs::path(out) / "skin.csv"), !Catch::Contains(",no"));  // every skin identical
   CHECK_THAT(r.out, Catch::Contains("no missed contact"));
   if (std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0)
