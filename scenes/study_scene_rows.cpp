@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 #include "../solver/effects.hpp"
 #include "cli.hpp"
@@ -114,6 +115,14 @@ const std::vector<SceneRow>& scene_rows() {
       r.push_back({"orifice", "funnel", "D = " + number_text(2000 * radius) + " mm",
                    {"mesh[0].orifice_radius=" + number_text(radius), "run.duration=1.8", "run.frames=18"}, funnel, false, true, 2 * radius,
                    radius == default_orifice});
+
+    // The spread from seed to seed (where the spawner places each bead): the
+    // yardstick for the changes above, a granular outcome being chaotic.
+    for (const auto& [scene, outcomes, seeds] :
+         {std::tuple{"heap", heap, 4}, std::tuple{"hourglass", hourglass, 3}, std::tuple{"funnel", funnel, 3}})
+      for (int seed = 1; seed <= seeds; ++seed)
+        r.push_back({"seeds", scene, "seed = " + std::to_string(seed), {"spawn[0].seed=" + std::to_string(seed)},
+                     outcomes, false, true, double(seed), seed == 1});
 
     // The time step on a bulk outcome: the heap at fractions and multiples of
     // its dt, up to where the run blows up (8x: every bead is lost).

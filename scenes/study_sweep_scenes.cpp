@@ -112,12 +112,32 @@ void finish_orifice(const Rows& r, Output& out) {
   plot(out, "scenes_orifice",
        "set title 'Funnel (quick form, 800 beads of d = " + num(1000 * d) +
            " mm): discharge rate against the orifice diameter'\n"
-           "set xlabel 'orifice diameter D (mm)'\nset ylabel 'discharge rate W (g/s)'\nset key top left\n"
+           "set xlabel 'orifice diameter D (mm)'\nset ylabel 'discharge rate W (g/s)'\nset key inside top left box\n"
            "set xrange [0:*]\nset yrange [0:*]\nset samples 400\n" +
            std::string(law) + default_marker(1000 * default_D, "default orifice of funnel.toml") +
            "plot 'scenes_orifice.csv' using (1000*$1):(1000*$3) with points pointtype 7 pointsize 1.5 title "
            "'measured (rate over 20-80% of the discharge)', \\\n"
            "     [0:1000*" + num(1.15 * D.back()) + "] 1000*W(x/1000) with lines linewidth 2 title " + gp_quote(title) + "\n");
+}
+
+// The first outcome of each scene's seed rows: mean and range.
+void finish_seeds(const Rows& r, Output& out) {
+  std::map<std::string, std::vector<std::size_t>> by_scene;
+  for (std::size_t k : rows_of(r, "seeds")) by_scene[r.rows[k].scene].push_back(k);
+  for (const auto& [scene, ks] : by_scene) {
+    double sum = 0, lo = INFINITY, hi = -INFINITY;
+    for (std::size_t k : ks) {
+      const double v = r.results[k].values.at(0);
+      sum += v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    const double mean = sum / double(ks.size());
+    char line[300];
+    std::snprintf(line, sizeof line, "scenes: seeds: %s, %s over %zu seeds: mean %.4g, from %.4g to %.4g (range %.2g%% of the mean)",
+                  scene.c_str(), r.rows[ks[0]].outcomes[0].name.c_str(), ks.size(), mean, lo, hi, 100 * (hi - lo) / mean);
+    out.say(line);
+  }
 }
 
 // A table and plot of one outcome's change against the swept parameter, with the CPU time.
@@ -139,27 +159,53 @@ void finish_param_sweep(const Rows& r, Output& out, const std::string& sweep, co
   }
   out.files.push_back(t.write(out.dir));
   if (!out.gnuplot) return;
-  std::string lines;
+  double ks_min = INFINITY, ks_max = -INFINITY;
+  for (std::size_t k : ks) {
+    ks_min = std::min(ks_min, r.rows[k].param);
+    ks_max = std::max(ks_max, r.rows[k].param);
+  }
+  std::string lines, bands;
   int index = 0;
+  const char* colours[] = {"#9400d3", "#009e73", "#56b4e9"};
   for (const std::string& scene : scenes) {
     std::string outcome;
+    double v0 = NAN;
     for (std::size_t k : ks)
-      if (r.rows[k].scene == scene) outcome = r.rows[k].outcomes[0].name;
+      if (r.rows[k].scene == scene) {
+        outcome = r.rows[k].outcomes[0].name;
+        v0 = r.results[reference_of(r.rows, k)].values.at(0);
+      }
+    // The range of the outcome over the seeds, as a change against the reference: a shaded band.
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t k : rows_of(r, "seeds"))
+      if (r.rows[k].scene == scene) {
+        lo = std::min(lo, 100 * (r.results[k].values.at(0) / v0 - 1));
+        hi = std::max(hi, 100 * (r.results[k].values.at(0) / v0 - 1));
+      }
+    const std::string colour = colours[index % 3];
+    if (outcome.size() > 2 && outcome.back() == ')') outcome = outcome.substr(0, outcome.rfind(" ("));  // a change in %
+    if (lo < hi)
+      bands += "set object " + std::to_string(index + 1) + " rect from graph 0, first " + num(lo) +
+               " to graph 1, first " + num(hi) + " behind fillcolor rgb '" + colour +
+               "' fillstyle transparent solid 0.12 noborder\n";
     const std::string keep = "(strcol(1) eq '" + scene + "' ? ";
     lines += std::string(lines.empty() ? "plot " : ", \\\n     ") + "'scenes_" + sweep + ".csv' using 2:" + keep +
-             "$6 : 1/0) with linespoints pointtype " + std::to_string(7 + 2 * index) + " linewidth 2 title " +
-             gp_quote(scene + ": change of the " + outcome) + ", \\\n     '' using 2:" + keep +
-             "$7 : 1/0) axes x1y2 with linespoints dashtype 2 pointtype " + std::to_string(6 + 2 * index) +
-             " title " + gp_quote(scene + ": CPU time (right axis)");
+             "$6 : 1/0) with linespoints pointtype " + std::to_string(7 + 2 * index) + " linewidth 2 linecolor rgb '" +
+             colour + "' title " +
+             gp_quote(scene + ": change of the " + outcome + (lo < hi ? " (band: its range over the seeds)" : "")) +
+             ", \\\n     '' using 2:" + keep + "$7 : 1/0) axes x1y2 with linespoints dashtype 2 pointtype " +
+             std::to_string(6 + 2 * index) + " linecolor rgb '" + colour + "' title " +
+             gp_quote(scene + ": CPU time (right axis)");
     ++index;
   }
   plot(out, "scenes_" + sweep,
        "set title " + gp_quote(title) +
-           "\nset logscale x\nset xlabel " + gp_quote(xlabel) +
+           "\nset logscale x\nset format x '10^{%L}'\nset xrange [" + num(ks_min / 2) + ":" + num(2 * ks_max) +
+           "]\nset xlabel " + gp_quote(xlabel) +
            "\nset ylabel 'change of the outcome against the default (%)'\n"
            "set y2label 'CPU time of the run (s, one thread)'\nset y2tics\nset ytics nomirror\nset logscale y2\n"
            "set key outside bottom center maxrows 3\nset bmargin 9\n" +
-           default_marker(ref_param, marker_text) + lines + "\n");
+           default_marker(ref_param, marker_text) + bands + lines + "\n");
 }
 
 }  // namespace
@@ -219,6 +265,7 @@ Sweep scenes_sweep(const Options& o, const Rates& rates) {
     }
     if (r->rows.empty()) out.say("scenes: no scene rows in this run (--quick runs only rows marked quick)");
     out.files.push_back(t.write(out.dir));
+    finish_seeds(*r, out);
     finish_orifice(*r, out);
     finish_param_sweep(*r, out, "stiffness", "Young modulus E (Pa), dt scaled as E^{-2/5}",
                        "Softening the beads in the scenes (quick forms): heap angle and hourglass discharge rate",
