@@ -26,6 +26,11 @@ if(TINYDEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(TINYDEM_TESTS "Build the tests" ON)
+if(TINYDEM_TESTS)
+  include(CTest)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -65,11 +70,10 @@ target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOU
 add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/main.cpp)
 target_link_libraries(tinydem PRIVATE tinydem_scenes)
 
-# tests/
-option(TINYDEM_TESTS "Build the tests" ON)
+# tests/ (CTest is included near the top: CGAL's package would otherwise
+# define BUILD_TESTING OFF on a fresh configure, and ctest finds no tests)
 if(TINYDEM_TESTS)
   find_package(Catch2 REQUIRED)
-  include(CTest)
   include(Catch)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/stability/*.cpp)
   add_executable(tinydem_tests ${TEST_SOURCES})
