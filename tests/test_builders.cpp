@@ -377,7 +377,7 @@ TEST_CASE("silo: a cylinder on an annulus, and a gate in the orifice", "[builder
   CHECK(no_edge_twice(both));
 }
 
-TEST_CASE("box: rectangles facing inwards; closed when open_top = false", "[builders]") {
+TEST_CASE("box: rectangles facing inwards, closed when open_top = false", "[builders]") {
   const Vec3 lo{-0.1, 0.2, 0}, hi{0.3, 0.5, 0.25}, mid = 0.5 * (lo + hi);
   for (bool open : {true, false}) {
     const auto parts = run("box", "lo = [-0.1, 0.2, 0]\nhi = [0.3, 0.5, 0.25]\nopen_top = " + std::string(open ? "true" : "false") + "\n");

@@ -217,7 +217,7 @@ TEST_CASE("a closed surface with one flipped face fails orientation naming that 
   }
 }
 
-TEST_CASE("orientation on open surfaces is a warning; a Moebius band is not orientable", "[mesh_check]") {
+TEST_CASE("orientation on open surfaces is a warning, and a Moebius band is not orientable", "[mesh_check]") {
   const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{1, 1, 0}, d{0, 1, 0};
   const MeshReport square = check_mesh({tri(a, b, c), tri(a, d, c)}, 1, {});  // the second one reversed
   INFO(text(square));

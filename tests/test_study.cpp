@@ -206,7 +206,7 @@ TEST_CASE("study: the skin sweep misses no contact (bitwise equal to a rebuild e
   }
 }
 
-TEST_CASE("tinydem study --quick writes the tables and plots; bad flags exit 2", "[study]") {
+TEST_CASE("tinydem study --quick writes the tables and plots, and bad flags exit 2", "[study]") {
   TempDir tmp;
   const std::string out = tmp.path("study");
   const Run r = run_tinydem({"study", "--quick", "--out", out}, tmp.dir);
