@@ -18,7 +18,10 @@ if [ ${#targets[@]} -eq 0 ]; then
   for f in tests/fuzz/fuzz_*.cpp; do n=$(basename "$f" .cpp); targets+=("${n#fuzz_}"); done
 fi
 
-CXX=clang++ cmake -S . -B build-fuzz -DTINYDEM_FUZZ=ON -DTINYDEM_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# -O1 -g1, as the sanitizer build: the sanitizers' documented level, line
+# tables for their reports, and well under half the compile time of -O2 -g.
+CXX=clang++ cmake -S . -B build-fuzz -DTINYDEM_FUZZ=ON -DTINYDEM_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done
 cmake --build build-fuzz -j"$(nproc)" --target "${build_targets[@]}" >build-fuzz/build.log 2>&1 || {

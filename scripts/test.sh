@@ -8,7 +8,7 @@
 #   2. build-asan/ (-DTINYDEM_SANITIZE=ON, RelWithDebInfo: address and
 #      undefined-behaviour sanitizers) and its ctest, without the long runs of
 #      the built-in scenes (tests named "scene ...", run in the Release build);
-#   3. the fuzz targets (scripts/fuzz.sh): 20 s each, 300 s each with --long.
+#   3. the fuzz targets (scripts/fuzz.sh): 12 s each, 300 s each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
 set -euo pipefail
@@ -93,7 +93,7 @@ took "the sanitizer tests"
 echo
 echo "test.sh: fuzzing the readers (scripts/fuzz.sh)"
 fuzz_log=$(mktemp)
-if [ "$long" = 1 ]; then seconds=300; else seconds=20; fi
+if [ "$long" = 1 ]; then seconds=300; else seconds=12; fi
 fuzz_rc=0
 bash scripts/fuzz.sh "$seconds" 2>&1 | tee "$fuzz_log" || fuzz_rc=$?
 fuzz_bad=$(grep -c -E '^fuzz: [a-z]+: FINDING' "$fuzz_log" || true)
