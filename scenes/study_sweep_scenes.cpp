@@ -110,7 +110,7 @@ void finish_orifice(const Rows& r, Output& out) {
   char title[200];
   std::snprintf(title, sizeof title, "Beverloo, k = 1.5, fitted C = %.3g (rho_b = %.2g rho)", fit.C, kHopperPacking);
   plot(out, "scenes_orifice",
-       "set title 'Funnel (quick form, 800 beads of d = " + num(1000 * d) +
+       "set title 'Funnel (quick form, " + std::to_string(s.spawns.at(0).count) + " beads of d = " + num(1000 * d) +
            " mm): discharge rate against the orifice diameter'\n"
            "set xlabel 'orifice diameter D (mm)'\nset ylabel 'discharge rate W (g/s)'\nset key inside top left box\n"
            "set xrange [0:*]\nset yrange [0:*]\nset samples 400\n" +
