@@ -7,7 +7,8 @@
 #   1. build/ (Release) and its ctest, as before;
 #   2. build-asan/ (-DTINYDEM_SANITIZE=ON, RelWithDebInfo: address and
 #      undefined-behaviour sanitizers) and its ctest, without the long runs of
-#      the built-in scenes (tests named "scene ...", run in the Release build);
+#      the built-in scenes (tests named "scene ...") and of `tinydem study
+#      --quick`, which the Release build runs;
 #   3. the fuzz targets (scripts/fuzz.sh): 12 s each, 300 s each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
@@ -82,7 +83,9 @@ if cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebI
   took "the sanitizer build"
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0} \
-    run_ctest build-asan -E '^scene ' || status=1  # the built-in scene runs: minutes each under the sanitizers
+    # Without the runs of the built-in scenes and the end-to-end `study --quick`
+    # (minutes each under the sanitizers; the Release build runs them).
+    run_ctest build-asan -E '^(scene |tinydem study --quick)' || status=1
 else
   tail -30 build-asan/build.log >&2 || true
   echo "test.sh: the sanitizer build in build-asan/ failed (log: build-asan/build.log)" >&2
