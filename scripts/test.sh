@@ -81,10 +81,10 @@ if cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebI
      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null &&
    cmake --build build-asan -j"$(nproc)" --target tinydem_tests tinydem >build-asan/build.log 2>&1; then
   took "the sanitizer build"
+  # Without the runs of the built-in scenes and the end-to-end `study --quick`
+  # (minutes each under the sanitizers; the Release build runs them).
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0} \
-    # Without the runs of the built-in scenes and the end-to-end `study --quick`
-    # (minutes each under the sanitizers; the Release build runs them).
     run_ctest build-asan -E '^(scene |tinydem study --quick)' || status=1
 else
   tail -30 build-asan/build.log >&2 || true
