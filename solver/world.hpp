@@ -107,13 +107,18 @@ class World {
   template <class Fx>
   void compute_forces();
   template <class Fx>
-  void compute_forces_batched();
+  void step_batched();
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   template <class Fx>
   void integrate();
+  struct StepTally {
+    double moved2 = 0, speed2 = 0;  // largest |x - x_built|^2 and |v|^2
+    int escaped = 0, fast = 0;
+  };
   template <class Fx>
-  void integrate_lanes();
+  void integrate_block(std::size_t lo, std::size_t hi, StepTally& tally);
+  void finish_step(const StepTally& tally);
   void move_mesh();
   void update_face_normals();
   void rebuild(bool sort);

@@ -1,10 +1,12 @@
 // One time step, specialised at compile time on the effect set: forces over
 // fixed blocks of particles, a fixed-order gather, then semi-implicit Euler.
 #include <algorithm>
+#include <cassert>
 #include <array>
 #include <cmath>
 #include <utility>
 
+#include "block_frontier.hpp"
 #include "contact.hpp"
 #include "contact_batch.hpp"
 #include "effects.hpp"
@@ -66,17 +68,23 @@ void World::compute_forces() {
   }
 }
 
-// The same forces as compute_forces(), the touching pairs of each block
-// gathered into batches for the vectorised kernel (contact_batch.hpp) and
-// their results added in pair order: the sums are those of compute_forces.
+// The step of compute_forces() and integrate() in one pass: the touching
+// pairs of each block are gathered into batches for the vectorised kernel
+// (contact_batch.hpp) and their results added in pair order, so the sums are
+// those of compute_forces. A block is integrated as soon as every block up to
+// it has its forces (earlier blocks read its particles as partners; later
+// ones never do), while its particles are still in cache.
 template <class Fx>
-void World::compute_forces_batched() {
+void World::step_batched() {
   const std::size_t n = p_.size();
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   const double dt = cfg_.dt;
   Vec3* const f = p_.f.data();
   Vec3* const t = p_.t.data();
+  BlockFrontier frontier(std::size_t(std::max<std::int64_t>(blocks, 0)));
+  StepTally tally;  // touched only by the thread advancing the frontier
+  auto integrate = [&](std::size_t b) { integrate_block<Fx>(b * B, std::min(n, (b + 1) * B), tally); };
 
 #pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -148,7 +156,10 @@ void World::compute_forces_batched() {
     if constexpr (Fx::mesh)
       for (std::size_t i = lo; i < hi; ++i)
         if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_forces<Fx>(i, f[i], t[i]);
+    frontier.finished(std::size_t(b), integrate);
   }
+  assert(frontier.complete());
+  finish_step(tally);
 }
 
 // Particle i against the mesh: every candidate's geometry first, ghost
@@ -247,28 +258,19 @@ void World::integrate() {
       ++escaped;
     }
   }
-  moved_ = std::sqrt(moved2);
-  max_speed_ = std::sqrt(speed2);
-  if (fast) ++tunnelling_steps_;
-  if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
-  if (escaped) remove_escaped();
+  finish_step({moved2, speed2, escaped, fast});
 }
 
-// The same step as integrate(), kLanes particles at a time.
+// integrate() for particles [lo, hi), kLanes at a time; the largest
+// displacement and speed and the counts go into tally.
 template <class Fx>
-void World::integrate_lanes() {
-  const std::int64_t n = std::int64_t(p_.size());
-  const std::int64_t chunks = (n + kLanes - 1) / kLanes;
+void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& tally) {
   const double dt = cfg_.dt;
   const Vec3 gravity = cfg_.gravity;
   const Box domain = cfg_.domain;
-  double moved2 = 0, speed2 = 0;
-  int escaped = 0, fast = 0;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
-  for (std::int64_t c = 0; c < chunks; ++c) {
+  for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
     IntegratorLanes s;
-    const std::size_t i0 = std::size_t(c) * kLanes;
-    const int m = int(std::min<std::int64_t>(kLanes, n - std::int64_t(i0)));
+    const int m = int(std::min<std::size_t>(kLanes, hi - i0));
     // Reactions left in slots by earlier blocks, in slot order (as integrate() adds them).
     for (std::size_t i = i0; i < i0 + m; ++i)
       for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
@@ -305,9 +307,9 @@ void World::integrate_lanes() {
         p_.q[i] = s.q_new.get(l);
         p_.w[i] = s.w_new.get(l);
       }
-      moved2 = std::max(moved2, s.moved2[l]);
-      speed2 = std::max(speed2, s.v2[l]);
-      fast += int(s.fast[l] != 0);
+      tally.moved2 = std::max(tally.moved2, s.moved2[l]);
+      tally.speed2 = std::max(tally.speed2, s.v2[l]);
+      tally.fast += int(s.fast[l] != 0);
     }
     for (int l = 0; l < m; ++l) {
       const std::size_t i = i0 + l;
@@ -321,23 +323,25 @@ void World::integrate_lanes() {
         }
       if (s.outside[l]) {  // NaN is outside too
         escaped_[i] = 1;
-        ++escaped;
+        ++tally.escaped;
       }
     }
   }
-  moved_ = std::sqrt(moved2);
-  max_speed_ = std::sqrt(speed2);
-  if (fast) ++tunnelling_steps_;
+}
+
+void World::finish_step(const StepTally& tally) {
+  moved_ = std::sqrt(tally.moved2);
+  max_speed_ = std::sqrt(tally.speed2);
+  if (tally.fast) ++tunnelling_steps_;
   if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
-  if (escaped) remove_escaped();
+  if (tally.escaped) remove_escaped();
 }
 
 template <unsigned E>
 void World::step_impl() {
   using Fx = Effects<E>;
   if (cfg_.batched) {
-    compute_forces_batched<Fx>();
-    integrate_lanes<Fx>();
+    step_batched<Fx>();
   } else {
     compute_forces<Fx>();
     integrate<Fx>();
