@@ -13,6 +13,7 @@
 // peak resident set (bytes, getrusage) and a hash of the final state (x, v,
 // w, q bits), which is equal between runs exactly when the results are.
 #include <omp.h>
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -113,6 +114,7 @@ void write_atoms(const std::string& path, const Particles& p, const Box& domain,
 }  // namespace
 
 int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // as tinydem does (scenes/main.cpp): large arrays stay mapped
   std::vector<std::string> pos;
   unsigned effects = kRotation | kSliding | kRolling | kMesh;
   double r_min = 0.005, r_max = 0.005;
@@ -201,13 +203,15 @@ int main(int argc, char** argv) {
   const std::int64_t rebuilds_settle = w.rebuilds();
   const double t_bed = time(steps);
   const Energies rested = w.energies();
+  const World::Memory mem = w.memory();
   rusage usage_now{};
   getrusage(RUSAGE_SELF, &usage_now);
   std::printf("particles %.0f threads %d settle %.3f bed %.3f rebuilds %lld+%lld pairs %zu contacts %zu "
-              "removed %zu kinetic %.4g rss %ld hash %016llx\n",
+              "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx\n",
               n, omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
               (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count(),
               rested.contacts, w.removed(), rested.kinetic + rested.rotational, usage_now.ru_maxrss * 1024L,
-              (unsigned long long)hash_state(w.particles()));
+              std::size_t(mallinfo2().uordblks + mallinfo2().hblkhd), mem.total(), mem.particles, mem.pair_lists,
+              mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)hash_state(w.particles()));
   return 0;
 }

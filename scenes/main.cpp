@@ -1,5 +1,6 @@
 // tinydem command line: dispatches to one function per subcommand (cli_*.cpp).
 // Bad input of any kind ends with one line on stderr and exit code 2.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -42,10 +43,22 @@ void wait_passively(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only if it failed: run on as we are
 }
 
+// glibc raises its mmap threshold each time a large block is freed, after
+// which the solver's arrays (megabytes each) come from the heap and a freed
+// one stays resident: the 100,000-sphere benchmark peaked at 55 MB instead
+// of 47 MB. A fixed threshold keeps large arrays mapped and returns them
+// when freed.
+void return_large_blocks() {
+#ifdef M_MMAP_THRESHOLD
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   wait_passively(argv);
+  return_large_blocks();
   if (argc < 2) {  // bad input too: one line, like every other error
     std::fputs("tinydem: expected a command: run, scenes or help (try: tinydem help)\n", stderr);
     return 2;

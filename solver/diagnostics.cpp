@@ -67,4 +67,32 @@ Vec3 World::angular_momentum() const {
   return L;
 }
 
+namespace {
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+std::size_t list_bytes(const PairList& l) {
+  std::size_t b = bytes(l.start) + bytes(l.other) + bytes(l.scratch);
+  for (const auto& s : l.scratch) b += bytes(s);
+  return b;
+}
+std::size_t spring_bytes(const PairList& l) { return bytes(l.u_s) + bytes(l.u_r) + bytes(l.u_t); }
+std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items) + bytes(b.cell_of) + bytes(b.fill); }
+}  // namespace
+
+World::Memory World::memory() const {
+  Memory m;
+  m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.q) + bytes(p_.R) + bytes(p_.inv_m) +
+                bytes(p_.inv_I) + bytes(p_.id) + bytes(p_.f) + bytes(p_.t) + bytes(x_built_) + bytes(escaped_);
+  for (const PairList* l : {&pairs_, &mesh_pairs_, &history_}) {
+    m.pair_lists += list_bytes(*l);
+    m.springs += spring_bytes(*l);
+  }
+  m.bins = bin_bytes(bins_) + bin_bytes(element_bins_);
+  m.blocks = bytes(cross_start_) + bytes(slot_place_) + bytes(gather_start_) + bytes(cross_F_) + bytes(cross_T_);
+  m.rebuild_scratch = bytes(old_index_) + bytes(pending_order_);
+  return m;
+}
+
 }  // namespace tinydem

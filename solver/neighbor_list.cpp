@@ -9,22 +9,22 @@ namespace tinydem {
 
 void PairList::size_history(unsigned effects) {
   const std::size_t n = other.size();
-  u_s.assign((effects & kSliding) ? n : 0, Vec3{});
-  u_r.assign((effects & kRolling) ? n : 0, Vec3{});
-  u_t.assign((effects & kTwisting) ? n : 0, 0.0);
+  u_s.resize((effects & kSliding) ? n : 0);
+  u_r.resize((effects & kRolling) ? n : 0);
+  u_t.resize((effects & kTwisting) ? n : 0);
 }
 
 void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
   const std::size_t cells = static_cast<std::size_t>(grid.count());
   start.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of(x.size());
+  cell_of.resize(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
     ++start[cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   items.resize(x.size());
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < x.size(); ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
@@ -50,11 +50,13 @@ template <class ForEachCandidate>
 void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
   constexpr std::size_t kChunk = 1024;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<std::uint32_t>> found(chunks);
+  std::vector<std::vector<std::uint32_t>>& found = out.scratch;
+  found.resize(chunks);
   out.start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
     std::vector<std::uint32_t>& buffer = found[c];
+    buffer.clear();
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = buffer.size();
@@ -124,18 +126,39 @@ void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const P
   });
 }
 
+void compact_history(const PairList& list, PairList& out) {
+  const bool s = !list.u_s.empty(), r = !list.u_r.empty(), t = !list.u_t.empty();
+  out.start.assign(list.rows() + 1, 0);
+  out.other.clear();
+  out.u_s.clear();
+  out.u_r.clear();
+  out.u_t.clear();
+  for (std::size_t i = 0; i < list.rows(); ++i) {
+    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
+      const bool kept = (s && norm2(list.u_s[k]) != 0) || (r && norm2(list.u_r[k]) != 0) || (t && list.u_t[k] != 0);
+      if (!kept) continue;  // a zero spring is what a new pair starts with
+      out.other.push_back(list.other[k]);
+      if (s) out.u_s.push_back(list.u_s[k]);
+      if (r) out.u_r.push_back(list.u_r[k]);
+      if (t) out.u_t.push_back(list.u_t[k]);
+    }
+    out.start[i + 1] = std::uint32_t(out.other.size());
+  }
+}
+
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric) {
+  if (fresh.u_s.empty() && fresh.u_r.empty() && fresh.u_t.empty()) return;
   const bool s = !fresh.u_s.empty() && !old.u_s.empty();
   const bool r = !fresh.u_r.empty() && !old.u_r.empty();
   const bool t = !fresh.u_t.empty() && !old.u_t.empty();
-  if (!s && !r && !t) return;
   const std::size_t n = fresh.rows();
 #pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
   for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
     const std::uint32_t oi = old_index[i];
-    if (oi == kNoIndex) continue;
     for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
+      fresh.erase_history(k);
+      if (oi == kNoIndex || (!s && !r && !t)) continue;
       std::uint32_t row = oi, key = fresh.other[k];
       if (symmetric) {
         key = old_index[key];

@@ -22,8 +22,11 @@ struct PairList {
   std::vector<Vec3> u_s, u_r;           // sliding and rolling springs (empty when the effect is off)
   std::vector<double> u_t;              // twisting spring (empty when off)
 
+  std::vector<std::vector<std::uint32_t>> scratch;  // per-chunk buffers of the build, kept for the next one
+
   std::size_t size() const { return other.size(); }
   std::size_t rows() const { return start.size() - 1; }
+  // Sizes the springs of the effects on, without clearing them (carry_history writes every one).
   void size_history(unsigned effects);
   void erase_history(std::size_t k) {
     if (!u_s.empty()) u_s[k] = {};
@@ -36,6 +39,7 @@ struct PairList {
 // particle indices ascending.
 struct CellBins {
   std::vector<std::uint32_t> start, items;
+  std::vector<std::uint32_t> cell_of, fill;  // scratch, kept so that rebuilds do not allocate
   void build(const CellGrid& grid, const std::vector<Vec3>& x);
 };
 
@@ -50,7 +54,12 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
                      double skin, PairList& out);
 
-// Copies springs of pairs present in both lists. old_index maps a particle's
+// The pairs of list whose springs are not all zero, with their springs (the
+// touching pairs): what carry_history needs of a list rebuilt in place.
+void compact_history(const PairList& list, PairList& out);
+
+// Sets the springs of fresh: those of pairs present in both lists are copied,
+// the others are zero. old_index maps a particle's
 // new index to its index in the old list (kNoIndex for a new particle);
 // symmetric: the old list stores (min, max) of particle indices.
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,

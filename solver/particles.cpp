@@ -39,8 +39,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   gather(inv_m, order);
   gather(inv_I, order);
   gather(id, order);
-  f.assign(order.size(), Vec3{});
-  t.assign(order.size(), Vec3{});
+  std::vector<Vec3>(order.size()).swap(f);  // fresh, so that no capacity is left over from push_back
+  std::vector<Vec3>(order.size()).swap(t);
 }
 
 }  // namespace tinydem

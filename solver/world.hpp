@@ -87,6 +87,12 @@ class World {
   // have passed through a thin wall (spec section 8). Zero in a sound run.
   std::int64_t tunnelling_steps() const { return tunnelling_steps_; }
   std::size_t pair_count() const { return pairs_.size(); }
+  // Bytes the solver holds (vector capacities), by what they hold.
+  struct Memory {
+    std::size_t particles = 0, pair_lists = 0, springs = 0, bins = 0, blocks = 0, rebuild_scratch = 0;
+    std::size_t total() const { return particles + pair_lists + springs + bins + blocks + rebuild_scratch; }
+  };
+  Memory memory() const;
 
   // Exact save and restore: a World restored from state() continues bit for
   // bit as the original would have (same build, same config).
@@ -135,6 +141,8 @@ class World {
   CellGrid grid_;
   CellBins bins_, element_bins_;
   PairList pairs_, mesh_pairs_;
+  PairList history_;                         // springs of the touching pairs while a list is rebuilt
+  std::vector<std::uint32_t> old_index_;     // scratch of rebuild and build_blocks
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
