@@ -264,7 +264,8 @@ void World::integrate() {
 // integrate() for particles [lo, hi), kLanes at a time; the largest
 // displacement and speed and the counts go into tally.
 template <class Fx>
-void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& tally) {
+void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
+  StepTally tally = total;  // a local: stores to particles cannot alias it
   const double dt = cfg_.dt;
   const Vec3 gravity = cfg_.gravity;
   const Box domain = cfg_.domain;
@@ -327,6 +328,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& tally) {
       }
     }
   }
+  total = tally;
 }
 
 void World::finish_step(const StepTally& tally) {
