@@ -30,17 +30,19 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
 
 namespace {
 
-// Calls visit(j) for every particle j in the 27 cells around x's cell.
+// Calls visit(j) for every particle j in the 27 cells around x's cell. The
+// (up to) three cells of a row along x are consecutive, so their particles
+// are one run of items.
 template <class Visit>
 void for_neighbour_cells(const CellGrid& grid, const CellBins& bins, const Vec3& x, Visit visit) {
   int cx, cy, cz;
   grid.coords(x, cx, cy, cz);
+  const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, grid.nx - 1);
   for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.nz - 1); ++z)
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y)
-      for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, grid.nx - 1); ++xx) {
-        const std::int64_t c = grid.index(xx, y, z);
-        for (std::uint32_t k = bins.start[c]; k < bins.start[c + 1]; ++k) visit(bins.items[k]);
-      }
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y) {
+      const std::uint32_t first = bins.start[grid.index(x_lo, y, z)], last = bins.start[grid.index(x_hi, y, z) + 1];
+      for (std::uint32_t k = first; k < last; ++k) visit(bins.items[k]);
+    }
 }
 
 // Rows are built in fixed chunks, each into its own buffer, then joined in
