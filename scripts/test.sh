@@ -5,11 +5,13 @@
 # Parts, in order; a failure in any of them makes the script exit non-zero,
 # but the later parts still run:
 #   1. build/ (Release) and its ctest, as before;
-#   2. build-asan/ (-DTINYDEM_SANITIZE=ON, RelWithDebInfo: address and
-#      undefined-behaviour sanitizers) and its ctest, without the long runs of
-#      the built-in scenes (tests named "scene ...") and of `tinydem study
-#      --quick`, which the Release build runs;
-#   3. the fuzz targets (scripts/fuzz.sh): 12 s each, 300 s each with --long.
+#   2. build-asan/ (Clang, -DTINYDEM_SANITIZE=ON -DTINYDEM_FUZZ=ON,
+#      RelWithDebInfo: address and undefined-behaviour sanitizers, and the
+#      libFuzzer targets from the same objects) and its ctest, without the
+#      long runs of the built-in scenes (tests named "scene ...") and of
+#      `tinydem study --quick`, which the Release build runs;
+#   3. the fuzz targets of build-asan/ (scripts/fuzz.sh): 12 s each, 300 s
+#      each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
 set -euo pipefail
@@ -72,14 +74,21 @@ fi
 took "build/ and its tests"
 
 echo
-echo "test.sh: sanitizer build (build-asan/, address + undefined behaviour)"
-# Only what the tests need (the test runner and the command line it runs).
-# RelWithDebInfo at -O1 with line tables (-g1): enough for the sanitizers'
-# stack traces (file:line), and the optimisation level their documentation
-# recommends; the default -O2 -g took 475 s to build here instead of ~150 s.
-if cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+echo "test.sh: sanitizer build (build-asan/, address + undefined behaviour, and the fuzz targets)"
+# The test runner, the command line it runs and the fuzz targets, all from
+# one Clang build: a second sanitized build for the fuzzers alone took
+# 210 s of a 974 s run. RelWithDebInfo at -O1 with line tables (-g1): enough
+# for the sanitizers' stack traces (file:line), and the optimisation level
+# their documentation recommends.
+if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang' build-asan/CMakeCache.txt; then
+  rm -rf build-asan  # configured with GCC before the sanitizer build moved to Clang
+fi
+fuzz_targets=()
+for f in tests/fuzz/fuzz_*.cpp; do fuzz_targets+=("$(basename "$f" .cpp)"); done
+if CXX=clang++ cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DTINYDEM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null &&
-   cmake --build build-asan -j"$(nproc)" --target tinydem_tests tinydem >build-asan/build.log 2>&1; then
+   cmake --build build-asan -j"$(nproc)" --target tinydem_tests tinydem "${fuzz_targets[@]}" \
+     >build-asan/build.log 2>&1; then
   took "the sanitizer build"
   # Without the runs of the built-in scenes and the end-to-end `study --quick`
   # (minutes each under the sanitizers; the Release build runs them).
@@ -98,7 +107,7 @@ echo "test.sh: fuzzing the readers (scripts/fuzz.sh)"
 fuzz_log=$(mktemp)
 if [ "$long" = 1 ]; then seconds=300; else seconds=12; fi
 fuzz_rc=0
-bash scripts/fuzz.sh "$seconds" 2>&1 | tee "$fuzz_log" || fuzz_rc=$?
+FUZZ_BUILD=build-asan bash scripts/fuzz.sh "$seconds" 2>&1 | tee "$fuzz_log" || fuzz_rc=$?
 fuzz_bad=$(grep -c -E '^fuzz: [a-z]+: FINDING' "$fuzz_log" || true)
 rm -f "$fuzz_log"
 if [ "$fuzz_rc" != 0 ]; then
