@@ -17,11 +17,11 @@ void PairList::size_history(unsigned effects) {
 void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
   const std::size_t cells = static_cast<std::size_t>(grid.count());
   start.assign(cells + 1, 0);
+  const std::int64_t n = std::int64_t(x.size());
   cell_of.resize(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
-    ++start[cell_of[i] + 1];
-  }
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < n; ++i) cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
+  for (std::size_t i = 0; i < x.size(); ++i) ++start[cell_of[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   items.resize(x.size());
   fill.assign(start.begin(), start.end() - 1);

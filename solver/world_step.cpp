@@ -261,70 +261,58 @@ void World::integrate() {
   finish_step({moved2, speed2, escaped, fast});
 }
 
-// integrate() for particles [lo, hi), kLanes at a time; the largest
-// displacement and speed and the counts go into tally.
+// integrate() for particles [lo, hi): the translation particle by particle,
+// the rotation kLanes particles at a time. The largest displacement and speed
+// and the counts go into total.
 template <class Fx>
 void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
   StepTally tally = total;  // a local: stores to particles cannot alias it
   const double dt = cfg_.dt;
   const Vec3 gravity = cfg_.gravity;
   const Box domain = cfg_.domain;
-  for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
-    IntegratorLanes s;
-    const int m = int(std::min<std::size_t>(kLanes, hi - i0));
+  for (std::size_t i = lo; i < hi; ++i) {
     // Reactions left in slots by earlier blocks, in slot order (as integrate() adds them).
-    for (std::size_t i = i0; i < i0 + m; ++i)
-      for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-        p_.f[i] -= cross_F_[k];
-        if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
-      }
-    auto load = [&](int l, std::size_t i) {
-      s.x.set(l, p_.x[i]);
-      s.v.set(l, p_.v[i]);
-      s.F.set(l, p_.f[i]);
-      s.x_built.set(l, x_built_[i]);
-      s.inv_m[l] = p_.inv_m[i];
-      s.R[l] = p_.R[i];
-      s.gamma_v[l] = 0;
-      if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
-      if constexpr (Fx::rotation) {
+    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+      p_.f[i] -= cross_F_[k];
+      if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
+    }
+    double gamma_v = 0;
+    if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];
+    Vec3 x = p_.x[i], v = p_.v[i];
+    advance_translation<Fx>(x, v, p_.f[i] * p_.inv_m[i] + gravity, gamma_v, dt);
+    p_.x[i] = x;
+    p_.v[i] = v;
+    tally.moved2 = std::max(tally.moved2, norm2(x - x_built_[i]));
+    const double v2 = norm2(v);
+    tally.speed2 = std::max(tally.speed2, v2);
+    tally.fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
+    if (!domain.contains(x)) {  // NaN fails this too
+      escaped_[i] = 1;
+      ++tally.escaped;
+    }
+  }
+  if constexpr (Fx::rotation) {
+    for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
+      RotationLanes s;
+      const int m = int(std::min<std::size_t>(kLanes, hi - i0));
+      for (int l = 0; l < kLanes; ++l) {
+        const std::size_t i = i0 + (l < m ? l : 0);  // spare lanes repeat i0, dropped
         s.w.set(l, p_.w[i]);
         s.q.set(l, p_.q[i]);
         s.T.set(l, p_.t[i]);
         s.inv_I[l] = p_.inv_I[i];
+        s.gamma_v[l] = 0;
+        if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
       }
-    };
-    if (m == kLanes) {
-      for (int l = 0; l < kLanes; ++l) load(l, i0 + l);
-    } else {
-      for (int l = 0; l < kLanes; ++l) load(l, i0 + (l < m ? l : 0));  // spare lanes repeat i0, dropped
-    }
-    advance_lanes<Fx>(s, gravity, domain, dt);
-    for (int l = 0; l < m; ++l) {
-      const std::size_t i = i0 + l;
-      p_.x[i] = s.x.get(l);
-      p_.v[i] = s.v.get(l);
-      if constexpr (Fx::rotation) {
-        p_.q[i] = s.q_new.get(l);
-        p_.w[i] = s.w_new.get(l);
-      }
-      tally.moved2 = std::max(tally.moved2, s.moved2[l]);
-      tally.speed2 = std::max(tally.speed2, s.v2[l]);
-      tally.fast += int(s.fast[l] != 0);
-    }
-    for (int l = 0; l < m; ++l) {
-      const std::size_t i = i0 + l;
-      if constexpr (Fx::rotation)
+      advance_rotation_lanes<Fx>(s, dt);
+      for (int l = 0; l < m; ++l) {
+        const std::size_t i = i0 + l;
         if (s.large_angle[l]) {  // from the old q and w, still in the lanes
-          Quat q = s.q.get(l);
-          Vec3 w = s.w.get(l);
-          advance_rotation<Fx>(q, w, s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
-          p_.q[i] = q;
-          p_.w[i] = w;
+          advance_rotation<Fx>(p_.q[i], p_.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+        } else {
+          p_.q[i] = s.q_new.get(l);
+          p_.w[i] = s.w_new.get(l);
         }
-      if (s.outside[l]) {  // NaN is outside too
-        escaped_[i] = 1;
-        ++tally.escaped;
       }
     }
   }
