@@ -59,10 +59,12 @@ make -C "$build" -j2 bench_settle >/dev/null
 bench="$build/bench_settle"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # OpenMP threads that spin at a barrier take the core from the thread they
-# wait for when the machine has other work: on a shared 2-core machine a
-# 2-thread run then drops ten-fold. Waiting threads sleep instead (set
-# OMP_WAIT_POLICY=active to compare).
-export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
+# wait for when the machine has other work: with libgomp's default spin on a
+# shared 2-core machine a 2-thread run drops ten-fold, and threads that sleep
+# at once pay a wake-up per loop. Waiting threads spin briefly, then sleep,
+# as in tinydem itself (scenes/main.cpp); set OMP_WAIT_POLICY=passive or
+# GOMP_SPINCOUNT to compare.
+if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-10000}"; fi
 
 # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
 #   CASE code threads particles settle bed rss contacts rebuilds
@@ -102,7 +104,7 @@ if [ "$cases_on" = 1 ]; then
   cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
 fi
 
-echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=$OMP_WAIT_POLICY); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset} GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-unset}); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 for c in "${cases[@]+"${cases[@]}"}"; do
   read -r name nx ny nz dt extra <<< "$c"
   [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra

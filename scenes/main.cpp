@@ -34,12 +34,15 @@ const char* const kUsage =
 // OpenMP threads that spin while they wait take the core from the thread
 // they wait for whenever the machine has other work: a 2-thread run at a
 // load of 4 drops from 16.7 to 1.4 million particle-steps per second with
-// libgomp's default (docs/performance.md). The policy is read when the
-// runtime loads, before main, so tinydem starts itself again once with
-// OMP_WAIT_POLICY=passive, unless the caller chose a policy.
-void wait_passively(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY")) return;
-  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+// libgomp's default spin of 300,000 rounds. Sleeping at once costs a wake-up
+// per parallel loop instead: 22-24 against 29 with a short spin on an idle
+// machine (bench_settle 20 20 25 2000, 2 threads). A spin of 10,000 rounds
+// keeps both (docs/performance.md). The runtime reads its settings when it
+// loads, before main, so tinydem starts itself again once with
+// GOMP_SPINCOUNT=10000, unless the caller set it or OMP_WAIT_POLICY.
+void spin_briefly(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  ::setenv("GOMP_SPINCOUNT", "10000", 1);
   ::execv("/proc/self/exe", argv);  // returns only if it failed: run on as we are
 }
 
@@ -57,7 +60,7 @@ void return_large_blocks() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  wait_passively(argv);
+  spin_briefly(argv);
   return_large_blocks();
   if (argc < 2) {  // bad input too: one line, like every other error
     std::fputs("tinydem: expected a command: run, scenes or help (try: tinydem help)\n", stderr);
