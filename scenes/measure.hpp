@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "least_squares.hpp"
 #include "simulation.hpp"
 
 namespace tinydem {
@@ -33,8 +34,6 @@ class Probe {
 
 std::unique_ptr<Probe> make_probe(const MeasureSpec& spec);
 
-// Least-squares slope of y against x; NaN for fewer than two distinct x.
-double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y);
 std::unique_ptr<Probe> make_flow_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_repose_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_rolling_probe(const MeasureSpec& spec);

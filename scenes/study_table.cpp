@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "atomic_file.hpp"
+#include "least_squares.hpp"
 
 namespace tinydem::study {
 
@@ -31,21 +32,15 @@ std::string num(double x) {
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
 OrderFit fit_order(const std::vector<double>& x, const std::vector<double>& err, double x_max, double floor) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
+  std::vector<double> lx, ly;
   for (std::size_t k = 0; k < x.size() && k < err.size(); ++k) {
     if (!(x[k] > 0 && x[k] <= x_max && err[k] > floor && std::isfinite(err[k]))) continue;
-    const double lx = std::log(x[k]), ly = std::log(err[k]);
-    sx += lx;
-    sy += ly;
-    sxx += lx * lx;
-    sxy += lx * ly;
-    ++n;
+    lx.push_back(std::log(x[k]));
+    ly.push_back(std::log(err[k]));
   }
   OrderFit fit;
-  fit.points = n;
-  const double det = n * sxx - sx * sx;
-  fit.order = n >= 3 && det > 0 ? (n * sxy - sx * sy) / det : std::numeric_limits<double>::quiet_NaN();
+  fit.points = int(lx.size());
+  fit.order = fit.points >= 3 ? least_squares_slope(lx, ly) : std::numeric_limits<double>::quiet_NaN();
   return fit;
 }
 
