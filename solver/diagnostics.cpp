@@ -73,12 +73,10 @@ std::size_t bytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
 }
 std::size_t list_bytes(const PairList& l) {
-  std::size_t b = bytes(l.start) + bytes(l.other) + bytes(l.scratch);
-  for (const auto& s : l.scratch) b += bytes(s);
-  return b;
+  return bytes(l.start) + bytes(l.other);
 }
 std::size_t spring_bytes(const PairList& l) { return bytes(l.u_s) + bytes(l.u_r) + bytes(l.u_t); }
-std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items) + bytes(b.cell_of) + bytes(b.fill); }
+std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items); }
 }  // namespace
 
 World::Memory World::memory() const {
@@ -91,7 +89,7 @@ World::Memory World::memory() const {
   }
   m.bins = bin_bytes(bins_) + bin_bytes(element_bins_);
   m.blocks = bytes(cross_start_) + bytes(slot_place_) + bytes(gather_start_) + bytes(cross_F_) + bytes(cross_T_);
-  m.rebuild_scratch = bytes(old_index_) + bytes(pending_order_);
+  m.rebuild_scratch = bytes(pending_order_);
   return m;
 }
 

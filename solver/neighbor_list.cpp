@@ -18,13 +18,13 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
   const std::size_t cells = static_cast<std::size_t>(grid.count());
   start.assign(cells + 1, 0);
   const std::int64_t n = std::int64_t(x.size());
-  cell_of.resize(x.size());
+  std::vector<std::uint32_t> cell_of(x.size());
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
   for (std::size_t i = 0; i < x.size(); ++i) ++start[cell_of[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   items.resize(x.size());
-  fill.assign(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < x.size(); ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
@@ -52,13 +52,11 @@ template <class ForEachCandidate>
 void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
   constexpr std::size_t kChunk = 1024;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<std::uint32_t>>& found = out.scratch;
-  found.resize(chunks);
+  std::vector<std::vector<std::uint32_t>> found(chunks);
   out.start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
     std::vector<std::uint32_t>& buffer = found[c];
-    buffer.clear();
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = buffer.size();

@@ -22,8 +22,6 @@ struct PairList {
   std::vector<Vec3> u_s, u_r;           // sliding and rolling springs (empty when the effect is off)
   std::vector<double> u_t;              // twisting spring (empty when off)
 
-  std::vector<std::vector<std::uint32_t>> scratch;  // per-chunk buffers of the build, kept for the next one
-
   std::size_t size() const { return other.size(); }
   std::size_t rows() const { return start.size() - 1; }
   // Sizes the springs of the effects on, without clearing them (carry_history writes every one).
@@ -39,7 +37,6 @@ struct PairList {
 // particle indices ascending.
 struct CellBins {
   std::vector<std::uint32_t> start, items;
-  std::vector<std::uint32_t> cell_of, fill;  // scratch, kept so that rebuilds do not allocate
   void build(const CellGrid& grid, const std::vector<Vec3>& x);
 };
 

@@ -160,8 +160,7 @@ void World::rebuild(bool sort) {
 
   // old_index[i]: particle i's row in the old lists. pending_order_ holds the
   // compaction made by remove_escaped (rows of the old lists, by new index).
-  std::vector<std::uint32_t>& old_index = old_index_;
-  old_index.resize(n);
+  std::vector<std::uint32_t> old_index(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t o = pending_order_.empty() ? std::uint32_t(i) : pending_order_[i];
     old_index[i] = o < old_rows ? o : kNoIndex;
@@ -170,10 +169,10 @@ void World::rebuild(bool sort) {
   if (sort && n > 0) {
     // Order by a grid of edge 2 r_max, which does not depend on the skin.
     const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, std::max<std::int64_t>(1 << 16, 8 * n));
-    CellBins& by_cell = bins_;  // rebuilt below on the list's grid
+    CellBins by_cell;
     by_cell.build(sort_grid, p_.x);
     p_.permute(by_cell.items);
-    std::vector<std::uint32_t>& mapped = by_cell.cell_of;
+    std::vector<std::uint32_t> mapped(n);
     for (std::size_t k = 0; k < n; ++k) mapped[k] = old_index[by_cell.items[k]];
     old_index.swap(mapped);
     last_sort_ = step_count_;
@@ -218,8 +217,7 @@ void World::build_blocks() {
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::size_t blocks = (n + B - 1) / B;
   cross_start_.assign(blocks + 1, 0);
-  std::vector<std::uint32_t>& target = old_index_;  // scratch: the rebuild is done with it
-  target.clear();
+  std::vector<std::uint32_t> target;
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t hi = std::min(n, (b + 1) * B);
     for (std::size_t i = b * B; i < hi; ++i)
@@ -233,8 +231,7 @@ void World::build_blocks() {
   // Slots are stored by receiving particle, in slot order for each: the
   // gather then reads them in sequence, and adds them in slot order.
   slot_place_.resize(target.size());
-  std::vector<std::uint32_t>& fill = bins_.fill;  // scratch, as the bins' own
-  fill.assign(gather_start_.begin(), gather_start_.end() - 1);
+  std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
   for (std::size_t s = 0; s < target.size(); ++s) slot_place_[s] = fill[target[s]]++;
   cross_F_.assign(target.size(), Vec3{});
   cross_T_.assign((cfg_.effects & kRotation) ? target.size() : 0, Vec3{});

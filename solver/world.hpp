@@ -142,7 +142,6 @@ class World {
   CellBins bins_, element_bins_;
   PairList pairs_, mesh_pairs_;
   PairList history_;                         // springs of the touching pairs while a list is rebuilt
-  std::vector<std::uint32_t> old_index_;     // scratch of rebuild and build_blocks
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
