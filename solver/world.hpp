@@ -123,6 +123,10 @@ class World {
     int escaped = 0, fast = 0;
   };
   template <class Fx>
+  double gamma_v(std::size_t i) const;
+  template <class Fx>
+  void advance_particle(std::size_t i, StepTally& tally);
+  template <class Fx>
   void integrate_block(std::size_t lo, std::size_t hi, StepTally& tally);
   void finish_step(const StepTally& tally);
   void move_mesh();

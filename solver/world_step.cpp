@@ -228,35 +228,51 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   }
 }
 
+// Drag rate of particle i: gamma_v = 6 pi eta R / m = 9 eta / (2 rho R^2).
+template <class Fx>
+double World::gamma_v(std::size_t i) const {
+  if constexpr (Fx::drag) return drag_coeff_ * p_.R[i] * p_.inv_m[i];
+  return 0;
+}
+
+// Particle i's translation: the reactions left in slots by earlier blocks
+// (in slot order) added to f and t, then semi-implicit Euler; its
+// displacement since the build, speed and flags go into tally.
+template <class Fx>
+void World::advance_particle(std::size_t i, StepTally& tally) {
+  const double dt = cfg_.dt;
+  for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+    p_.f[i] -= cross_F_[k];
+    if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
+  }
+  Vec3 x = p_.x[i], v = p_.v[i];
+  advance_translation<Fx>(x, v, p_.f[i] * p_.inv_m[i] + cfg_.gravity, gamma_v<Fx>(i), dt);
+  p_.x[i] = x;
+  p_.v[i] = v;
+  tally.moved2 = std::max(tally.moved2, norm2(x - x_built_[i]));
+  const double v2 = norm2(v);
+  tally.speed2 = std::max(tally.speed2, v2);
+  tally.fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
+  if (!cfg_.domain.contains(x)) {  // NaN fails this too
+    escaped_[i] = 1;
+    ++tally.escaped;
+  }
+}
+
 template <class Fx>
 void World::integrate() {
   const std::int64_t n = std::int64_t(p_.size());
-  const double dt = cfg_.dt;
-  const Vec3 gravity = cfg_.gravity;
-  const Box domain = cfg_.domain;
   double moved2 = 0, speed2 = 0;
   int escaped = 0, fast = 0;
 #pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
-    Vec3 F = p_.f[i];
-    [[maybe_unused]] Vec3 T;
-    if constexpr (Fx::rotation) T = p_.t[i];
-    for (std::uint32_t s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
-      F -= cross_F_[s];
-      if constexpr (Fx::rotation) T += cross_T_[s];
-    }
-    double gamma_v = 0;
-    if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];  // = 9 eta / (2 rho R^2)
-    advance_translation<Fx>(p_.x[i], p_.v[i], F * p_.inv_m[i] + gravity, gamma_v, dt);
-    if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], T * p_.inv_I[i], gamma_v, dt);
-    moved2 = std::max(moved2, norm2(p_.x[i] - x_built_[i]));
-    const double v2 = norm2(p_.v[i]);
-    speed2 = std::max(speed2, v2);
-    fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
-    if (!domain.contains(p_.x[i])) {  // NaN fails this too
-      escaped_[i] = 1;
-      ++escaped;
-    }
+    StepTally t;
+    advance_particle<Fx>(i, t);
+    if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
+    moved2 = std::max(moved2, t.moved2);
+    speed2 = std::max(speed2, t.speed2);
+    escaped += t.escaped;
+    fast += t.fast;
   }
   finish_step({moved2, speed2, escaped, fast});
 }
@@ -268,29 +284,7 @@ template <class Fx>
 void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
   StepTally tally = total;  // a local: stores to particles cannot alias it
   const double dt = cfg_.dt;
-  const Vec3 gravity = cfg_.gravity;
-  const Box domain = cfg_.domain;
-  for (std::size_t i = lo; i < hi; ++i) {
-    // Reactions left in slots by earlier blocks, in slot order (as integrate() adds them).
-    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-      p_.f[i] -= cross_F_[k];
-      if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
-    }
-    double gamma_v = 0;
-    if constexpr (Fx::drag) gamma_v = drag_coeff_ * p_.R[i] * p_.inv_m[i];
-    Vec3 x = p_.x[i], v = p_.v[i];
-    advance_translation<Fx>(x, v, p_.f[i] * p_.inv_m[i] + gravity, gamma_v, dt);
-    p_.x[i] = x;
-    p_.v[i] = v;
-    tally.moved2 = std::max(tally.moved2, norm2(x - x_built_[i]));
-    const double v2 = norm2(v);
-    tally.speed2 = std::max(tally.speed2, v2);
-    tally.fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
-    if (!domain.contains(x)) {  // NaN fails this too
-      escaped_[i] = 1;
-      ++tally.escaped;
-    }
-  }
+  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx>(i, tally);
   if constexpr (Fx::rotation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
       RotationLanes s;
@@ -301,8 +295,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
         s.q.set(l, p_.q[i]);
         s.T.set(l, p_.t[i]);
         s.inv_I[l] = p_.inv_I[i];
-        s.gamma_v[l] = 0;
-        if constexpr (Fx::drag) s.gamma_v[l] = drag_coeff_ * p_.R[i] * p_.inv_m[i];
+        s.gamma_v[l] = gamma_v<Fx>(i);
       }
       advance_rotation_lanes<Fx>(s, dt);
       for (int l = 0; l < m; ++l) {
