@@ -59,14 +59,16 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
 // against the force and store (c |vel| - |f|)^2 / 2k that no force put in (up
 // to a quarter of the kinetic energy when a rolling sphere touches down):
 // there the spring is left empty instead, and the dashpot carries the force.
+inline bool slips(const Vec3& f, double limit) { return norm2(f) > limit * limit; }
+inline bool slips(double f, double limit) { return std::fabs(f) > limit; }
+
 inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
-  const double f2 = norm2(f);
-  const Vec3 f_slip = (limit / std::sqrt(f2)) * f;
+  const Vec3 f_slip = (limit / std::sqrt(norm2(f))) * f;
   const Vec3 spring_force = f_slip + c * vel;  // = -k u
   const Vec3 u_slip = select(dot(spring_force, f_slip) > 0, (-1.0 / k) * spring_force, Vec3{});
-  const bool slips = f2 > limit * limit;
-  f = select(slips, f_slip, f);
-  u = select(slips, u_slip, u);
+  const bool slip = slips(f, limit);
+  f = select(slip, f_slip, f);
+  u = select(slip, u_slip, u);
 }
 
 // The same for the scalar twisting spring.
@@ -74,16 +76,30 @@ inline void coulomb_limit(double& f, double& u, double limit, double k, double c
   const double f_slip = std::copysign(limit, f);
   const double spring_force = f_slip + c * vel;
   const double u_slip = spring_force * f_slip > 0 ? -spring_force / k : 0.0;
-  const bool slips = std::fabs(f) > limit;
-  f = slips ? f_slip : f;
-  u = slips ? u_slip : u;
+  const bool slip = slips(f, limit);
+  f = slip ? f_slip : f;
+  u = slip ? u_slip : u;
+}
+
+// The Coulomb limit of a contact_force<Fx, kStuck>: with kStuck it is left
+// out (most contacts of a resting bed stick, and the limit's square roots and
+// divisions are most of the law's cost) and *slipping says whether it would
+// have acted; where it would not, the result is the full law's, bit for bit.
+template <bool kStuck, class T, class V>
+inline void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool* slipping) {
+  if constexpr (kStuck)
+    *slipping |= slips(f, limit);
+  else
+    coulomb_limit(f, u, limit, k, c, vel);
 }
 
 // dv = v_i - v_j (for a wall, v_j is its surface velocity at the contact);
-// w_i, w_j the angular velocities (zero for a static wall).
-template <class Fx>
+// w_i, w_j the angular velocities (zero for a static wall). kStuck: see
+// friction_limit.
+template <class Fx, bool kStuck = false>
 inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
-                                   const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs) {
+                                   const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs,
+                                   bool* slipping = nullptr) {
   const Vec3& n = g.n;
   const double a = std::sqrt(g.R_eff * g.delta);  // contact radius
   const double k_n = 4.0 / 3.0 * law.E_eff * a;
@@ -109,7 +125,7 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
     Vec3 u_s = rotate_into_tangent_plane(*springs.u_s, n);
     u_s += dt * v_s;
     Vec3 F_s = -k_s * u_s - c_s * v_s;
-    coulomb_limit(F_s, u_s, law.mu_s * F_n_abs, k_s, c_s, v_s);
+    friction_limit<kStuck>(F_s, u_s, law.mu_s * F_n_abs, k_s, c_s, v_s, slipping);
     *springs.u_s = u_s;
     out.F += F_s;
     if constexpr (Fx::rotation) {
@@ -126,7 +142,7 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
       Vec3 u_r = rotate_into_tangent_plane(*springs.u_r, n);
       u_r += dt * v_r;
       Vec3 F_r = -k_n * u_r - c_n * v_r;  // k_r = k_n, c_r = c_n
-      coulomb_limit(F_r, u_r, law.mu_r * F_n_abs, k_n, c_n, v_r);
+      friction_limit<kStuck>(F_r, u_r, law.mu_r * F_n_abs, k_n, c_n, v_r, slipping);
       *springs.u_r = u_r;
       const Vec3 T_r = g.R_eff * cross(n, F_r);
       out.T_i += T_r;
@@ -136,7 +152,7 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
       const double v_t = g.R_eff * dot(w_rel, n);
       double u_t = *springs.u_t + dt * v_t;
       double F_t = -k_s * u_t - c_s * v_t;  // k_t = k_s, c_t = c_s
-      coulomb_limit(F_t, u_t, law.mu_t * F_n_abs, k_s, c_s, v_t);
+      friction_limit<kStuck>(F_t, u_t, law.mu_t * F_n_abs, k_s, c_s, v_t, slipping);
       *springs.u_t = u_t;
       const Vec3 T_t = (g.R_eff * F_t) * n;
       out.T_i += T_t;

@@ -29,12 +29,17 @@ struct PairBatch {
   Lanes3<kBatch> F, T_i, T_j;
 };
 
+// One pass of the law over lanes [0, b.count). With kStuck the Coulomb limits
+// are left out (friction_limit) and slip[l] says where one would have acted;
+// those lanes keep their input springs, and their outputs are to be redone.
 // flatten: everything the law calls is inlined, however many instantiations
 // share the translation unit (a call left in the loop stops vectorisation).
-template <class Fx>
-[[gnu::flatten]] inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
+template <class Fx, bool kStuck>
+[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt,
+                                           [[maybe_unused]] int* slip) {
   const Vec3 fallback_n{0, 0, 1};
-  for (int l = 0; l < b.count; ++l) {
+  const int count = b.count;  // a local: the stores to slip cannot change it
+  for (int l = 0; l < count; ++l) {
     ContactGeometry g;
     touching_geometry(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l], fallback_n, g);
     particle_pair_geometry(b.R_i[l], b.R_j[l], b.inv_m_i[l], b.inv_m_j[l], g);
@@ -45,12 +50,57 @@ template <class Fx>
     if constexpr (Fx::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
     if constexpr (Fx::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
     if constexpr (Fx::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
-    const ContactResult r = contact_force<Fx>(g, law, b.dv.get(l), w_i, w_j, dt, springs);
+    bool slipping = false;
+    const ContactResult r = contact_force<Fx, kStuck>(g, law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
     b.F.set(l, r.F);
     if constexpr (Fx::rotation) b.T_i.set(l, r.T_i), b.T_j.set(l, r.T_j);
-    if constexpr (Fx::sliding) b.u_s.set(l, u_s);
-    if constexpr (Fx::rolling) b.u_r.set(l, u_r);
-    if constexpr (Fx::twisting) b.u_t[l] = u_t;
+    if constexpr (Fx::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
+    if constexpr (Fx::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
+    if constexpr (Fx::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
+    if constexpr (kStuck) slip[l] = slipping;
+  }
+}
+
+// The law over a batch: every pair first as if it sticks, then the pairs
+// that slip again with their Coulomb limits, gathered into a batch of their
+// own (so that it vectorises too).
+template <class Fx>
+inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
+  if constexpr (!Fx::sliding && !Fx::rolling && !Fx::twisting) {
+    contact_lanes<Fx, false>(b, law, dt, nullptr);
+  } else {
+    int slip[kBatch];
+    contact_lanes<Fx, true>(b, law, dt, slip);
+    int slipping = 0;
+    for (int l = 0; l < b.count; ++l) slipping += slip[l];
+    if (slipping == 0) return;
+    PairBatch s;
+    int from[kBatch];
+    for (int l = 0; l < b.count; ++l) {
+      if (!slip[l]) continue;
+      const int m = s.count++;
+      from[m] = l;
+      s.d.set(m, b.d.get(l));
+      s.dist2[m] = b.dist2[l];
+      s.R_i[m] = b.R_i[l];
+      s.R_j[m] = b.R_j[l];
+      s.inv_m_i[m] = b.inv_m_i[l];
+      s.inv_m_j[m] = b.inv_m_j[l];
+      s.dv.set(m, b.dv.get(l));
+      if constexpr (Fx::rotation) s.w_i.set(m, b.w_i.get(l)), s.w_j.set(m, b.w_j.get(l));
+      if constexpr (Fx::sliding) s.u_s.set(m, b.u_s.get(l));
+      if constexpr (Fx::rolling) s.u_r.set(m, b.u_r.get(l));
+      if constexpr (Fx::twisting) s.u_t[m] = b.u_t[l];
+    }
+    contact_lanes<Fx, false>(s, law, dt, nullptr);
+    for (int m = 0; m < s.count; ++m) {
+      const int l = from[m];
+      b.F.set(l, s.F.get(m));
+      if constexpr (Fx::rotation) b.T_i.set(l, s.T_i.get(m)), b.T_j.set(l, s.T_j.get(m));
+      if constexpr (Fx::sliding) b.u_s.set(l, s.u_s.get(m));
+      if constexpr (Fx::rolling) b.u_r.set(l, s.u_r.get(m));
+      if constexpr (Fx::twisting) b.u_t[l] = s.u_t[m];
+    }
   }
 }
 

@@ -13,7 +13,7 @@
 
 namespace tinydem {
 
-constexpr int kLanes = 8;
+constexpr int kLanes = 32;
 
 struct RotationLanes {
   // in: angular velocity, summed torque, orientation

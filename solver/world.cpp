@@ -36,6 +36,7 @@ std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const 
                                   double density) {
   p_.push_back(x, R, density > 0 ? density : cfg_.material.density, v, w, q, next_id_);
   escaped_.push_back(0);
+  r_small_ = p_.size() == 1 ? R : std::min(r_small_, R);
   need_rebuild_ = true;
   return next_id_++;
 }
@@ -150,10 +151,12 @@ void World::rebuild(bool sort) {
   const std::size_t old_rows = pairs_.rows();
   double r_min = cfg_.radius_min > 0 ? cfg_.radius_min : std::numeric_limits<double>::infinity();
   double r_max = cfg_.radius_max;
+  r_small_ = std::numeric_limits<double>::infinity();
   for (double R : p_.R) {
-    r_min = std::min(r_min, R);
+    r_small_ = std::min(r_small_, R);
     r_max = std::max(r_max, R);
   }
+  r_min = std::min(r_min, r_small_);
   if (!std::isfinite(r_min)) r_min = r_max;
   if (cfg_.dt <= 0 && r_min > 0) cfg_.dt = reference_dt(r_min, cfg_.material);
   if (cfg_.skin <= 0 && r_min > 0) cfg_.skin = 0.25 * r_min;

@@ -120,7 +120,7 @@ class World {
   void integrate();
   struct StepTally {
     double moved2 = 0, speed2 = 0;  // largest |x - x_built|^2 and |v|^2
-    int escaped = 0, fast = 0;
+    int escaped = 0;
   };
   template <class Fx>
   double gamma_v(std::size_t i) const;
@@ -165,6 +165,7 @@ class World {
   std::int64_t step_count_ = 0, rebuilds_ = 0, last_sort_ = 0, tunnelling_steps_ = 0;
   std::size_t removed_ = 0, removed_nonfinite_ = 0;
   double max_speed_ = 0;
+  double r_small_ = 0;  // no larger than the smallest radius (the fast-particle check)
   double moved_ = 0;  // largest particle displacement since the last build
   std::uint32_t next_id_ = 0;
 };

@@ -57,6 +57,8 @@ void World::restore(const WorldState& s) {
   need_rebuild_ = s.need_rebuild;
   mesh_dirty_ = s.mesh_dirty;
   escaped_.assign(p_.size(), 0);
+  r_small_ = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) r_small_ = i == 0 ? p_.R[i] : std::min(r_small_, p_.R[i]);
   update_face_normals();
 
   // What the last rebuild derived from x_built and mesh_built.

@@ -237,22 +237,23 @@ double World::gamma_v(std::size_t i) const {
 
 // Particle i's translation: the reactions left in slots by earlier blocks
 // (in slot order) added to f and t, then semi-implicit Euler; its
-// displacement since the build, speed and flags go into tally.
+// displacement since the build, its speed and whether it left the domain go
+// into tally (kept in registers once inlined).
 template <class Fx>
-void World::advance_particle(std::size_t i, StepTally& tally) {
+[[gnu::always_inline]] inline void World::advance_particle(std::size_t i, StepTally& tally) {
   const double dt = cfg_.dt;
+  Vec3 f = p_.f[i];
   for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-    p_.f[i] -= cross_F_[k];
+    f -= cross_F_[k];
     if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
   }
+  p_.f[i] = f;
   Vec3 x = p_.x[i], v = p_.v[i];
-  advance_translation<Fx>(x, v, p_.f[i] * p_.inv_m[i] + cfg_.gravity, gamma_v<Fx>(i), dt);
+  advance_translation<Fx>(x, v, f * p_.inv_m[i] + cfg_.gravity, gamma_v<Fx>(i), dt);
   p_.x[i] = x;
   p_.v[i] = v;
   tally.moved2 = std::max(tally.moved2, norm2(x - x_built_[i]));
-  const double v2 = norm2(v);
-  tally.speed2 = std::max(tally.speed2, v2);
-  tally.fast += v2 * dt * dt > 0.25 * p_.R[i] * p_.R[i];  // more than half its radius in one step
+  tally.speed2 = std::max(tally.speed2, norm2(v));
   if (!cfg_.domain.contains(x)) {  // NaN fails this too
     escaped_[i] = 1;
     ++tally.escaped;
@@ -263,8 +264,8 @@ template <class Fx>
 void World::integrate() {
   const std::int64_t n = std::int64_t(p_.size());
   double moved2 = 0, speed2 = 0;
-  int escaped = 0, fast = 0;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped, fast) if (n > kParallelMin)
+  int escaped = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     StepTally t;
     advance_particle<Fx>(i, t);
@@ -272,14 +273,13 @@ void World::integrate() {
     moved2 = std::max(moved2, t.moved2);
     speed2 = std::max(speed2, t.speed2);
     escaped += t.escaped;
-    fast += t.fast;
   }
-  finish_step({moved2, speed2, escaped, fast});
+  finish_step({moved2, speed2, escaped});
 }
 
 // integrate() for particles [lo, hi): the translation particle by particle,
 // the rotation kLanes particles at a time. The largest displacement and speed
-// and the counts go into total.
+// and the count of escapes go into total.
 template <class Fx>
 void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
   StepTally tally = total;  // a local: stores to particles cannot alias it
@@ -315,7 +315,14 @@ void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
 void World::finish_step(const StepTally& tally) {
   moved_ = std::sqrt(tally.moved2);
   max_speed_ = std::sqrt(tally.speed2);
-  if (tally.fast) ++tunnelling_steps_;
+  // Did some particle move more than half its radius? Only when the fastest
+  // one could have (against the smallest radius) are the particles checked.
+  const double dt = cfg_.dt;
+  if (tally.speed2 * dt * dt > 0.25 * r_small_ * r_small_) {
+    bool fast = false;
+    for (std::size_t i = 0; i < p_.size(); ++i) fast |= norm2(p_.v[i]) * dt * dt > 0.25 * p_.R[i] * p_.R[i];
+    if (fast) ++tunnelling_steps_;
+  }
   if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
   if (tally.escaped) remove_escaped();
 }
