@@ -120,7 +120,9 @@ class World {
   void integrate();
   struct StepTally {
     double moved2 = 0, speed2 = 0;  // largest |x - x_built|^2 and |v|^2
+    Vec3 lo{kHuge, kHuge, kHuge}, hi{-kHuge, -kHuge, -kHuge};  // componentwise extremes of x - x_built
     int escaped = 0;
+    static constexpr double kHuge = 1e300;
   };
   template <class Fx>
   double gamma_v(std::size_t i) const;

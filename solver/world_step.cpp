@@ -252,7 +252,10 @@ template <class Fx>
   advance_translation<Fx>(x, v, f * p_.inv_m[i] + cfg_.gravity, gamma_v<Fx>(i), dt);
   p_.x[i] = x;
   p_.v[i] = v;
-  tally.moved2 = std::max(tally.moved2, norm2(x - x_built_[i]));
+  const Vec3 moved = x - x_built_[i];
+  tally.moved2 = std::max(tally.moved2, norm2(moved));
+  tally.lo = {std::min(tally.lo.x, moved.x), std::min(tally.lo.y, moved.y), std::min(tally.lo.z, moved.z)};
+  tally.hi = {std::max(tally.hi.x, moved.x), std::max(tally.hi.y, moved.y), std::max(tally.hi.z, moved.z)};
   tally.speed2 = std::max(tally.speed2, norm2(v));
   if (!cfg_.domain.contains(x)) {  // NaN fails this too
     escaped_[i] = 1;
@@ -263,18 +266,28 @@ template <class Fx>
 template <class Fx>
 void World::integrate() {
   const std::int64_t n = std::int64_t(p_.size());
-  double moved2 = 0, speed2 = 0;
+  StepTally all;
+  double moved2 = 0, speed2 = 0, lo_x = all.lo.x, lo_y = all.lo.y, lo_z = all.lo.z, hi_x = all.hi.x,
+         hi_y = all.hi.y, hi_z = all.hi.z;
   int escaped = 0;
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2) reduction(+ : escaped) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) reduction(max : moved2, speed2, hi_x, hi_y, hi_z) \
+    reduction(min : lo_x, lo_y, lo_z) reduction(+ : escaped) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     StepTally t;
     advance_particle<Fx>(i, t);
     if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
     moved2 = std::max(moved2, t.moved2);
     speed2 = std::max(speed2, t.speed2);
+    lo_x = std::min(lo_x, t.lo.x), lo_y = std::min(lo_y, t.lo.y), lo_z = std::min(lo_z, t.lo.z);
+    hi_x = std::max(hi_x, t.hi.x), hi_y = std::max(hi_y, t.hi.y), hi_z = std::max(hi_z, t.hi.z);
     escaped += t.escaped;
   }
-  finish_step({moved2, speed2, escaped});
+  all.moved2 = moved2;
+  all.speed2 = speed2;
+  all.lo = {lo_x, lo_y, lo_z};
+  all.hi = {hi_x, hi_y, hi_z};
+  all.escaped = escaped;
+  finish_step(all);
 }
 
 // integrate() for particles [lo, hi): the translation particle by particle,
@@ -323,7 +336,14 @@ void World::finish_step(const StepTally& tally) {
     for (std::size_t i = 0; i < p_.size(); ++i) fast |= norm2(p_.v[i]) * dt * dt > 0.25 * p_.R[i] * p_.R[i];
     if (fast) ++tunnelling_steps_;
   }
-  if (2 * moved_ > cfg_.skin) need_rebuild_ = true;
+  // A pair's separation has changed by at most twice the largest
+  // displacement, and by at most |hi - lo|: both x_i - x_built_i and
+  // x_j - x_built_j lie in the box [lo, hi]. Particles that move together
+  // (a falling column) keep their list. A static wall, though, is passed by
+  // a particle's own displacement.
+  const double pairs_moved = std::min(2 * moved_, std::sqrt(norm2(tally.hi - tally.lo)));
+  if (pairs_moved > cfg_.skin) need_rebuild_ = true;
+  if ((cfg_.effects & kMesh) && moved_ > cfg_.skin) need_rebuild_ = true;
   if (tally.escaped) remove_escaped();
 }
 
