@@ -114,8 +114,12 @@ class World {
   void compute_forces();
   template <class Fx>
   void step_batched();
+  template <class Fx, class Law>
+  void mesh_touches(std::size_t i, Law&& law);
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
+  template <class Fx>
+  void mesh_forces_batched(std::size_t lo, std::size_t hi);
   template <class Fx>
   void integrate();
   struct StepTally {

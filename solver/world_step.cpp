@@ -13,6 +13,7 @@
 #include "integrator.hpp"
 #include "integrator_lanes.hpp"
 #include "mesh_contact.hpp"
+#include "wall_batch.hpp"
 #include "world.hpp"
 
 namespace tinydem {
@@ -153,9 +154,7 @@ void World::step_batched() {
     run_batch();
     // Mesh forces come last in each particle's sum, as in compute_forces:
     // no pair after particle i's own row adds to f[i].
-    if constexpr (Fx::mesh)
-      for (std::size_t i = lo; i < hi; ++i)
-        if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_forces<Fx>(i, f[i], t[i]);
+    if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi);
     frontier.finished(std::size_t(b), integrate);
   }
   assert(frontier.complete());
@@ -164,9 +163,9 @@ void World::step_batched() {
 
 // Particle i against the mesh: every candidate's geometry first, ghost
 // touches dropped (their springs passed on to the touch that covers them when
-// that one is new), then the contact law on the rest.
-template <class Fx>
-void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
+// that one is new), then law(touch, springs) on each of the rest, in order.
+template <class Fx, class Law>
+void World::mesh_touches(std::size_t i, Law&& law) {
   constexpr int kMaxTouches = 32;
   union Slot {  // storage left uninitialised: the touches are filled as found
     MeshTouch t;
@@ -215,6 +214,13 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
     t.g.R_eff = R_i;
     t.g.R_roll = std::max(0.0, t.g.r_i);
     t.g.m_eff = 1.0 / p_.inv_m[i];
+    law(t);
+  }
+}
+
+template <class Fx>
+void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
+  mesh_touches<Fx>(i, [&](const MeshTouch& t) {
     const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
     const Vec3 v_wall = group.velocity + cross(group.angular_velocity, t.c - group.centre);
     ContactSprings springs;
@@ -225,7 +231,43 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
         contact_force<Fx>(t.g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, cfg_.dt, springs);
     f_i += res.F;
     if constexpr (Fx::rotation) t_i += res.T_i;
+  });
+}
+
+// The mesh forces of particles [lo, hi) through wall batches, added in the
+// order mesh_forces would add them.
+template <class Fx>
+void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
+  WallBatch b;
+  auto run = [&] {
+    wall_forces<Fx>(b, law_pw_, cfg_.dt);
+    for (int l = 0; l < b.count; ++l) {
+      const std::uint32_t i = b.i[l], k = b.k[l];
+      p_.f[i] += b.F.get(l);
+      if constexpr (Fx::rotation) p_.t[i] += b.T_i.get(l);
+      if constexpr (Fx::sliding) mesh_pairs_.u_s[k] = b.u_s.get(l);
+      if constexpr (Fx::rolling) mesh_pairs_.u_r[k] = b.u_r.get(l);
+      if constexpr (Fx::twisting) mesh_pairs_.u_t[k] = b.u_t[l];
+    }
+    b.count = 0;
+  };
+  for (std::size_t i = lo; i < hi; ++i) {
+    if (mesh_pairs_.start[i] == mesh_pairs_.start[i + 1]) continue;
+    mesh_touches<Fx>(i, [&](const MeshTouch& t) {
+      const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
+      const int l = b.count++;
+      b.i[l] = std::uint32_t(i);
+      b.k[l] = t.k;
+      b.set_geometry(l, t.g);
+      b.dv.set(l, p_.v[i] - (group.velocity + cross(group.angular_velocity, t.c - group.centre)));
+      if constexpr (Fx::rotation) b.w_i.set(l, p_.w[i]), b.w_j.set(l, group.angular_velocity);
+      if constexpr (Fx::sliding) b.u_s.set(l, mesh_pairs_.u_s[t.k]);
+      if constexpr (Fx::rolling) b.u_r.set(l, mesh_pairs_.u_r[t.k]);
+      if constexpr (Fx::twisting) b.u_t[l] = mesh_pairs_.u_t[t.k];
+      if (b.count == kBatch) run();
+    });
   }
+  run();
 }
 
 // Drag rate of particle i: gamma_v = 6 pi eta R / m = 9 eta / (2 rho R^2).
