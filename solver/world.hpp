@@ -130,8 +130,13 @@ class World {
   };
   template <class Fx>
   double gamma_v(std::size_t i) const;
+  struct StepConstants {
+    double dt;
+    Vec3 gravity;
+    Box domain;
+  };
   template <class Fx>
-  void advance_particle(std::size_t i, StepTally& tally);
+  void advance_particle(std::size_t i, const StepConstants& c, StepTally& tally);
   template <class Fx>
   void integrate_block(std::size_t lo, std::size_t hi, StepTally& tally);
   void finish_step(const StepTally& tally);

@@ -280,10 +280,10 @@ double World::gamma_v(std::size_t i) const {
 // Particle i's translation: the reactions left in slots by earlier blocks
 // (in slot order) added to f and t, then semi-implicit Euler; its
 // displacement since the build, its speed and whether it left the domain go
-// into tally (kept in registers once inlined).
+// into tally. c holds the step's constants in locals: the stores to the
+// particles would otherwise make the compiler reload them from cfg_.
 template <class Fx>
-[[gnu::always_inline]] inline void World::advance_particle(std::size_t i, StepTally& tally) {
-  const double dt = cfg_.dt;
+[[gnu::always_inline]] inline void World::advance_particle(std::size_t i, const StepConstants& c, StepTally& tally) {
   Vec3 f = p_.f[i];
   for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
     f -= cross_F_[k];
@@ -291,7 +291,7 @@ template <class Fx>
   }
   p_.f[i] = f;
   Vec3 x = p_.x[i], v = p_.v[i];
-  advance_translation<Fx>(x, v, f * p_.inv_m[i] + cfg_.gravity, gamma_v<Fx>(i), dt);
+  advance_translation<Fx>(x, v, f * p_.inv_m[i] + c.gravity, gamma_v<Fx>(i), c.dt);
   p_.x[i] = x;
   p_.v[i] = v;
   const Vec3 moved = x - x_built_[i];
@@ -299,7 +299,11 @@ template <class Fx>
   tally.lo = {std::min(tally.lo.x, moved.x), std::min(tally.lo.y, moved.y), std::min(tally.lo.z, moved.z)};
   tally.hi = {std::max(tally.hi.x, moved.x), std::max(tally.hi.y, moved.y), std::max(tally.hi.z, moved.z)};
   tally.speed2 = std::max(tally.speed2, norm2(v));
-  if (!cfg_.domain.contains(x)) {  // NaN fails this too
+  // In the domain (NaN is not): the comparisons joined without branches.
+  const Box& d = c.domain;
+  const bool inside = (x.x >= d.lo.x) & (x.y >= d.lo.y) & (x.z >= d.lo.z) & (x.x <= d.hi.x) & (x.y <= d.hi.y) &
+                      (x.z <= d.hi.z);
+  if (!inside) {
     escaped_[i] = 1;
     ++tally.escaped;
   }
@@ -312,11 +316,12 @@ void World::integrate() {
   double moved2 = 0, speed2 = 0, lo_x = all.lo.x, lo_y = all.lo.y, lo_z = all.lo.z, hi_x = all.hi.x,
          hi_y = all.hi.y, hi_z = all.hi.z;
   int escaped = 0;
+  const StepConstants constants{cfg_.dt, cfg_.gravity, cfg_.domain};
 #pragma omp parallel for schedule(static) reduction(max : moved2, speed2, hi_x, hi_y, hi_z) \
     reduction(min : lo_x, lo_y, lo_z) reduction(+ : escaped) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     StepTally t;
-    advance_particle<Fx>(i, t);
+    advance_particle<Fx>(i, constants, t);
     if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
     moved2 = std::max(moved2, t.moved2);
     speed2 = std::max(speed2, t.speed2);
@@ -339,7 +344,8 @@ template <class Fx>
 void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
   StepTally tally = total;  // a local: stores to particles cannot alias it
   const double dt = cfg_.dt;
-  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx>(i, tally);
+  const StepConstants constants{dt, cfg_.gravity, cfg_.domain};
+  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx>(i, constants, tally);
   if constexpr (Fx::rotation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
       RotationLanes s;
