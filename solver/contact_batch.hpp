@@ -13,7 +13,7 @@
 
 namespace tinydem {
 
-constexpr int kBatch = 64;  // pairs per batch: the batch stays in L1
+constexpr int kBatch = 32;  // pairs per batch: with the wall batch and the rotation lanes it stays in L1
 
 struct PairBatch {
   int count = 0;
