@@ -6,12 +6,15 @@
 //     --poly RMIN RMAX  radii from RMIN to RMAX (m) instead of 5 mm, lattice spacing 2.1 RMAX
 //     --dt SECONDS      the time step (default 1.5e-4 s)
 //     --plain           the straightforward per-pair and per-particle loops (WorldConfig::batched = false)
+//     --no-orientation  do not track the spheres' orientations (WorldConfig::orientation = false), as
+//                       LIGGGHTS' fix nve/sphere does not
 //     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the lattice)
 //                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
 // Prints one line of key value pairs: particles, threads, million
 // particle-steps per second of the settling and bed phases, rebuilds, the
-// peak resident set (bytes, getrusage) and a hash of the final state (x, v,
-// w, q bits), which is equal between runs exactly when the results are.
+// peak resident set (bytes, getrusage), a hash of the final state (x, v,
+// w, q bits), which is equal between runs exactly when the results are, and
+// one of the motion alone (x, v, w: equal with and without --no-orientation).
 #include <omp.h>
 #include <malloc.h>
 #include <sys/resource.h>
@@ -40,7 +43,7 @@ Element rect(const Vec3& v0, const Vec3& v1, const Vec3& v3) {
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "bench_settle: %s\nusage: bench_settle [nx ny nz] [steps] [--effects LIST] [--poly RMIN RMAX] "
-                       "[--dt S] [--plain] [--liggghts DIR]\n", why);
+                       "[--dt S] [--plain] [--no-orientation] [--liggghts DIR]\n", why);
   std::exit(2);
 }
 
@@ -67,7 +70,7 @@ double radius_of(std::size_t index, double r_min, double r_max) {
   return r_min + (r_max - r_min) * u;
 }
 
-std::uint64_t hash_state(const Particles& p) {
+std::uint64_t hash_state(const Particles& p, bool with_q = true) {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&](const void* data, std::size_t bytes) {
     const unsigned char* c = static_cast<const unsigned char*>(data);
@@ -76,7 +79,7 @@ std::uint64_t hash_state(const Particles& p) {
   mix(p.x.data(), p.x.size() * sizeof(Vec3));
   mix(p.v.data(), p.v.size() * sizeof(Vec3));
   mix(p.w.data(), p.w.size() * sizeof(Vec3));
-  mix(p.q.data(), p.q.size() * sizeof(Quat));
+  if (with_q) mix(p.q.data(), p.q.size() * sizeof(Quat));
   mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
   return h;
 }
@@ -118,7 +121,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> pos;
   unsigned effects = kRotation | kSliding | kRolling | kMesh;
   double r_min = 0.005, r_max = 0.005;
-  bool batched = true;
+  bool batched = true, orientation = true;
   double dt = 1.5e-4;
   std::string liggghts_dir;
   for (int a = 1; a < argc; ++a) {
@@ -134,6 +137,8 @@ int main(int argc, char** argv) {
       if (!(dt > 0)) usage("--dt needs a positive step");
     } else if (arg == "--plain") {
       batched = false;
+    } else if (arg == "--no-orientation") {
+      orientation = false;
     } else if (arg == "--liggghts" && a + 1 < argc) {
       liggghts_dir = argv[++a];
     } else if (!arg.empty() && arg[0] != '-') {
@@ -163,6 +168,7 @@ int main(int argc, char** argv) {
   c.dt = dt;
   c.effects = effects;
   c.batched = batched;
+  c.orientation = orientation;
   if (const char* skin = std::getenv("SKIN")) c.skin = std::atof(skin);
   const Vec3 hi{nx * spacing, ny * spacing, nz * spacing * 1.05};
   c.domain = {{-0.01, -0.01, -0.01}, hi + Vec3{0.01, 0.01, 0.01}};
@@ -207,11 +213,12 @@ int main(int argc, char** argv) {
   rusage usage_now{};
   getrusage(RUSAGE_SELF, &usage_now);
   std::printf("particles %.0f threads %d settle %.3f bed %.3f rebuilds %lld+%lld pairs %zu contacts %zu "
-              "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx\n",
+              "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx motion %016llx\n",
               n, omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
               (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count(),
               rested.contacts, w.removed(), rested.kinetic + rested.rotational, usage_now.ru_maxrss * 1024L,
               std::size_t(mallinfo2().uordblks + mallinfo2().hblkhd), mem.total(), mem.particles, mem.pair_lists,
-              mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)hash_state(w.particles()));
+              mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)hash_state(w.particles()),
+              (unsigned long long)hash_state(w.particles(), false));
   return 0;
 }

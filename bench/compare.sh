@@ -10,8 +10,10 @@
 #     threads against LIGGGHTS on 1 and 2 MPI ranks, its walls as six planes
 #     and as an STL mesh, settling phase and bed phase;
 #   - a polydisperse bed (radii 2 to 10 mm, time step 6e-5 s), the same way;
+#   - tinydem at equal physics does not track orientations (--no-orientation:
+#     LIGGGHTS' fix nve/sphere has none); the runs that do are shown beside;
 #   - tinydem alone: the cost of each effect (all on, then rolling,
-#     twisting, rotation, drag, sliding off in turn), time per particle-step
+#     twisting, rotation, drag, sliding, orientation off in turn), time per particle-step
 #     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
 #     resident set per particle at 100,000.
 # Throughputs are million particle-steps per second, min-max over repeats;
@@ -68,13 +70,14 @@ if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-
 
 # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
 #   CASE code threads particles settle bed rss contacts rebuilds
+# (code: tinydem, or $CODE when set).
 tinydem() {
   local case_="$1" threads="$2"; shift 2
   local line
   line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
-  echo "$line" | awk -v c="$case_" -v t="$threads" '{
+  echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" '{
     for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
-    printf "%s\ttinydem\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
+    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
 }
 
 # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
@@ -114,7 +117,9 @@ for ((r = 1; r <= repeats; ++r)); do
     read -r name nx ny nz dt extra <<< "$c"
     for t in 1 2; do
       echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
-      tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
+      # Equal physics: LIGGGHTS (fix nve/sphere) does not track orientations.
+      tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" --no-orientation $extra
+      CODE=tinydem-q tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
       if [ "$liggghts" = 1 ]; then
         liggghts_run "$name" "$t" planes "$dt" "$out/$name"
         liggghts_run "$name" "$t" mesh "$dt" "$out/$name"
@@ -127,8 +132,9 @@ for ((r = 1; r <= repeats; ++r)); do
     fx="$(echo ",$all," | sed "s/,$off,/,/; s/^,//; s/,$//")"
     tinydem "effects-all-but-$off" 1 20 20 25 --effects "$fx"
   done
-  tinydem "size-1k" 1 10 10 10
-  tinydem "size-30k" 1 30 30 33
+  tinydem "effects-all-but-orientation" 1 20 20 25 --effects "$all" --no-orientation
+  tinydem "size-1k" 1 10 10 10 --no-orientation
+  tinydem "size-30k" 1 30 30 33 --no-orientation
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 
@@ -148,13 +154,15 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   END {
     printf "\nThroughput, million particle-steps per second (min-max over %d repeats, %d steps per phase)\n", repeats, steps
     printf "ratio = tinydem / LIGGGHTS in the same repeat, min-max\n\n"
-    printf "| case | threads/ranks | phase | tinydem | LIGGGHTS planes | ratio | LIGGGHTS mesh | ratio |\n|---|---|---|---|---|---|---|---|\n"
+    printf "tinydem runs as LIGGGHTS does, without tracking orientations; \"tinydem + q\" tracks them (its cost)\n\n"
+    printf "| case | threads/ranks | phase | tinydem | tinydem + q | LIGGGHTS planes | ratio | LIGGGHTS mesh | ratio |\n|---|---|---|---|---|---|---|---|---|\n"
     for (i = 1; i <= nc; ++i) {
       c = order[i]
       if (c ~ /^(effects|size)/) continue
       for (t = 1; t <= 2; ++t) for (p = 1; p <= 2; ++p) {
         ph = p == 1 ? "settle" : "bed"
         line = sprintf("| %s (%d) | %d | %s | %s", c, n[c], t, ph == "settle" ? "settling" : "bed", range(lo[ph, c, "tinydem", t], hi[ph, c, "tinydem", t]))
+        line = line sprintf(" | %s", ((ph, c, "tinydem-q", t) in lo) ? range(lo[ph, c, "tinydem-q", t], hi[ph, c, "tinydem-q", t]) : "-")
         for (w = 1; w <= 2; ++w) {
           code = w == 1 ? "liggghts-planes" : "liggghts-mesh"
           if (!((ph, c, code, t) in lo)) { line = line " | - | -"; continue }

@@ -22,6 +22,13 @@ inline Vec3 angular_acceleration(const Vec3& alpha_ext, const Vec3& w, double ga
   return alpha;
 }
 
+// w <- w + dt alpha, the orientation left as it is: advance_rotation's w, bit
+// for bit, for a run that does not track q (WorldConfig::orientation).
+template <class Fx>
+inline void advance_spin(Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {
+  w += dt * angular_acceleration<Fx>(alpha_ext, w, gamma_v);
+}
+
 // q <- D(dt^2 alpha / 4) D(dt w / 2) q with the old w, then w <- w + dt alpha.
 template <class Fx>
 inline void advance_rotation(Quat& q, Vec3& w, const Vec3& alpha_ext, double gamma_v, double dt) {

@@ -32,6 +32,12 @@ struct WorldConfig {
   // contact_batch.hpp); false runs the straightforward per-particle and
   // per-pair loops. Both give bit for bit the same results (tests check it).
   bool batched = true;
+  // Track each sphere's orientation q (spec section 7). It feeds back into
+  // nothing (spheres); the renderer shows it. Off, q stays as it was set and
+  // the spin is advanced alone: x, v and w are bit for bit those of a run
+  // with it on (tests check it). Codes like LIGGGHTS (fix nve/sphere) do not
+  // track it: the benchmark against them runs with it off.
+  bool orientation = true;
 };
 
 struct Energies {
@@ -135,9 +141,11 @@ class World {
     Vec3 gravity;
     Box domain;
   };
-  template <class Fx>
+  template <class Fx, bool kOrientation>
   void advance_particle(std::size_t i, const StepConstants& c, StepTally& tally);
-  template <class Fx>
+  template <class Fx, bool kOrientation>
+  void integrate_particles();
+  template <class Fx, bool kOrientation>
   void integrate_block(std::size_t lo, std::size_t hi, StepTally& tally);
   void finish_step(const StepTally& tally);
   void move_mesh();

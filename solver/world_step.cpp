@@ -85,7 +85,13 @@ void World::step_batched() {
   Vec3* const t = p_.t.data();
   BlockFrontier frontier(std::size_t(std::max<std::int64_t>(blocks, 0)));
   StepTally tally;  // touched only by the thread advancing the frontier
-  auto integrate = [&](std::size_t b) { integrate_block<Fx>(b * B, std::min(n, (b + 1) * B), tally); };
+  const bool orientation = cfg_.orientation;
+  auto integrate = [&](std::size_t b) {
+    if (orientation)
+      integrate_block<Fx, true>(b * B, std::min(n, (b + 1) * B), tally);
+    else
+      integrate_block<Fx, false>(b * B, std::min(n, (b + 1) * B), tally);
+  };
 
 #pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -282,14 +288,21 @@ double World::gamma_v(std::size_t i) const {
 // displacement since the build, its speed and whether it left the domain go
 // into tally. c holds the step's constants in locals: the stores to the
 // particles would otherwise make the compiler reload them from cfg_.
-template <class Fx>
+// Without kOrientation the spin is advanced here too (advance_spin).
+template <class Fx, bool kOrientation>
 [[gnu::always_inline]] inline void World::advance_particle(std::size_t i, const StepConstants& c, StepTally& tally) {
   Vec3 f = p_.f[i];
+  [[maybe_unused]] Vec3 t;
+  if constexpr (Fx::rotation) t = p_.t[i];
   for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
     f -= cross_F_[k];
-    if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
+    if constexpr (Fx::rotation) t += cross_T_[k];
   }
   p_.f[i] = f;
+  if constexpr (Fx::rotation) {
+    p_.t[i] = t;
+    if constexpr (!kOrientation) advance_spin<Fx>(p_.w[i], t * p_.inv_I[i], gamma_v<Fx>(i), c.dt);
+  }
   Vec3 x = p_.x[i], v = p_.v[i];
   advance_translation<Fx>(x, v, f * p_.inv_m[i] + c.gravity, gamma_v<Fx>(i), c.dt);
   p_.x[i] = x;
@@ -311,6 +324,14 @@ template <class Fx>
 
 template <class Fx>
 void World::integrate() {
+  if (cfg_.orientation)
+    integrate_particles<Fx, true>();
+  else
+    integrate_particles<Fx, false>();
+}
+
+template <class Fx, bool kOrientation>
+void World::integrate_particles() {
   const std::int64_t n = std::int64_t(p_.size());
   StepTally all;
   double moved2 = 0, speed2 = 0, lo_x = all.lo.x, lo_y = all.lo.y, lo_z = all.lo.z, hi_x = all.hi.x,
@@ -321,8 +342,9 @@ void World::integrate() {
     reduction(min : lo_x, lo_y, lo_z) reduction(+ : escaped) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     StepTally t;
-    advance_particle<Fx>(i, constants, t);
-    if constexpr (Fx::rotation) advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
+    advance_particle<Fx, kOrientation>(i, constants, t);
+    if constexpr (Fx::rotation && kOrientation)
+      advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
     moved2 = std::max(moved2, t.moved2);
     speed2 = std::max(speed2, t.speed2);
     lo_x = std::min(lo_x, t.lo.x), lo_y = std::min(lo_y, t.lo.y), lo_z = std::min(lo_z, t.lo.z);
@@ -340,13 +362,13 @@ void World::integrate() {
 // integrate() for particles [lo, hi): the translation particle by particle,
 // the rotation kLanes particles at a time. The largest displacement and speed
 // and the count of escapes go into total.
-template <class Fx>
+template <class Fx, bool kOrientation>
 void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
   StepTally tally = total;  // a local: stores to particles cannot alias it
   const double dt = cfg_.dt;
   const StepConstants constants{dt, cfg_.gravity, cfg_.domain};
-  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx>(i, constants, tally);
-  if constexpr (Fx::rotation) {
+  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx, kOrientation>(i, constants, tally);
+  if constexpr (Fx::rotation && kOrientation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
       RotationLanes s;
       const int m = int(std::min<std::size_t>(kLanes, hi - i0));

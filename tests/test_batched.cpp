@@ -17,8 +17,9 @@ using namespace tinydem::test;
 
 namespace {
 
-World box_fill(unsigned effects, bool batched) {
+World box_fill(unsigned effects, bool batched, bool orientation = true) {
   WorldConfig c = test_config(test_material(0.5, 0.4), 5e-6, effects);
+  c.orientation = orientation;
   c.material.viscosity = 1e-3;
   c.gravity = {0, 0, -9.81};
   c.block_size = 32;  // many blocks, many pairs across blocks
@@ -65,5 +66,33 @@ TEST_CASE("batched kernels match the straightforward loops bit for bit", "[batch
     const Energies e = plain.energies();
     CHECK(e.contacts > 10);
     CHECK(plain.rebuilds() > 2);
+  }
+}
+
+// Orientation feeds back into nothing: a run that does not track it moves
+// every sphere exactly as one that does, and leaves q as it was set.
+TEST_CASE("a run without orientation tracking has the same motion bit for bit", "[batched][determinism]") {
+  for (const bool batched : {true, false}) {
+    INFO((batched ? "batched" : "plain"));
+    World tracked = box_fill(kAllEffects, batched), untracked = box_fill(kAllEffects, batched, false);
+    const std::vector<Quat> q0 = untracked.particles().q;
+    for (int k = 0; k < 4; ++k) {
+      tracked.steps(300);
+      untracked.steps(300);
+      const Particles &a = tracked.particles(), &b = untracked.particles();
+      REQUIRE(same_bits(a.x, b.x));
+      REQUIRE(same_bits(a.v, b.v));
+      REQUIRE(same_bits(a.w, b.w));
+      REQUIRE(same_bits(a.id, b.id));
+    }
+    // Reordering by cell moves q along with its particle: compare by id.
+    const Particles& b = untracked.particles();
+    bool q_kept = true, turned = false;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      q_kept &= std::memcmp(&b.q[i], &q0[b.id[i]], sizeof(Quat)) == 0;
+      turned |= std::memcmp(&tracked.particles().q[i], &b.q[i], sizeof(Quat)) != 0;
+    }
+    CHECK(q_kept);
+    CHECK(turned);  // the tracked run did turn its spheres
   }
 }
