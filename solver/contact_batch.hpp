@@ -16,6 +16,7 @@ namespace tinydem {
 constexpr int kBatch = 32;  // pairs per batch: with the wall batch and the rotation lanes it stays in L1
 
 struct PairBatch {
+  static constexpr bool kPairs = true;  // two bodies: T_j too
   int count = 0;
   // where each pair came from, for the scatter
   std::uint32_t k[kBatch], i[kBatch], j[kBatch], slot[kBatch];
@@ -29,9 +30,36 @@ struct PairBatch {
   Lanes3<kBatch> F, T_i, T_j;
 };
 
-// One pass of the law over lanes [0, b.count). With kStuck the Coulomb limits
-// are left out (friction_limit) and slip[l] says where one would have acted;
-// those lanes keep their input springs, and their outputs are to be redone.
+// The law on lane l of a batch (PairBatch, or WallBatch of wall_batch.hpp)
+// with geometry g: springs read from the lane and advanced in place, F and
+// T_i (and T_j for a pair) written to it. With kStuck the Coulomb limits are
+// left out (friction_limit) and a lane that would slip keeps its input
+// springs; the return value says whether it would (always false otherwise).
+template <class Fx, bool kStuck, class Batch>
+[[gnu::always_inline]] inline bool law_lane(Batch& b, int l, const ContactGeometry& g, const ContactLaw& law,
+                                            double dt) {
+  [[maybe_unused]] Vec3 u_s, u_r, w_i, w_j;
+  [[maybe_unused]] double u_t = 0;
+  ContactSprings springs;
+  if constexpr (Fx::sliding) u_s = b.u_s.get(l), springs.u_s = &u_s;
+  if constexpr (Fx::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
+  if constexpr (Fx::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
+  if constexpr (Fx::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
+  bool slipping = false;
+  const ContactResult r = contact_force<Fx, kStuck>(g, law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
+  b.F.set(l, r.F);
+  if constexpr (Fx::rotation) {
+    b.T_i.set(l, r.T_i);
+    if constexpr (Batch::kPairs) b.T_j.set(l, r.T_j);
+  }
+  if constexpr (Fx::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
+  if constexpr (Fx::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
+  if constexpr (Fx::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
+  return slipping;
+}
+
+// One pass of the law over lanes [0, b.count); kStuck as in law_lane, with
+// slip[l] set where a lane would slip (its outputs are then to be redone).
 // flatten: everything the law calls is inlined, however many instantiations
 // share the translation unit (a call left in the loop stops vectorisation).
 template <class Fx, bool kStuck>
@@ -43,20 +71,7 @@ template <class Fx, bool kStuck>
     ContactGeometry g;
     touching_geometry(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l], fallback_n, g);
     particle_pair_geometry(b.R_i[l], b.R_j[l], b.inv_m_i[l], b.inv_m_j[l], g);
-    [[maybe_unused]] Vec3 u_s, u_r, w_i, w_j;
-    [[maybe_unused]] double u_t = 0;
-    ContactSprings springs;
-    if constexpr (Fx::sliding) u_s = b.u_s.get(l), springs.u_s = &u_s;
-    if constexpr (Fx::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
-    if constexpr (Fx::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
-    if constexpr (Fx::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
-    bool slipping = false;
-    const ContactResult r = contact_force<Fx, kStuck>(g, law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
-    b.F.set(l, r.F);
-    if constexpr (Fx::rotation) b.T_i.set(l, r.T_i), b.T_j.set(l, r.T_j);
-    if constexpr (Fx::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
-    if constexpr (Fx::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
-    if constexpr (Fx::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
+    const bool slipping = law_lane<Fx, kStuck>(b, l, g, law, dt);
     if constexpr (kStuck) slip[l] = slipping;
   }
 }

@@ -14,6 +14,7 @@
 namespace tinydem {
 
 struct WallBatch {
+  static constexpr bool kPairs = false;  // one body: the wall takes no torque
   int count = 0;
   std::uint32_t i[kBatch], k[kBatch];  // particle and its mesh pair-list entry
   // in: the resolved geometry, v_i - v_wall, w_i, w_wall
@@ -37,41 +38,20 @@ struct WallBatch {
   }
 };
 
-// Lane l through the law: kStuck as in contact_lanes. Returns whether the
-// lane slips (always false without kStuck).
-template <class Fx, bool kStuck>
-[[gnu::always_inline]] inline bool wall_lane(WallBatch& b, int l, const ContactLaw& law, double dt) {
-  [[maybe_unused]] Vec3 u_s, u_r, w_i, w_j;
-  [[maybe_unused]] double u_t = 0;
-  ContactSprings springs;
-  if constexpr (Fx::sliding) u_s = b.u_s.get(l), springs.u_s = &u_s;
-  if constexpr (Fx::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
-  if constexpr (Fx::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
-  if constexpr (Fx::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
-  bool slipping = false;
-  const ContactResult r = contact_force<Fx, kStuck>(b.geometry(l), law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
-  b.F.set(l, r.F);
-  if constexpr (Fx::rotation) b.T_i.set(l, r.T_i);
-  if constexpr (Fx::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
-  if constexpr (Fx::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
-  if constexpr (Fx::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
-  return slipping;
-}
-
 // The law over the batch: every touch as if it sticks, then the few that
 // slip again, one by one, with their Coulomb limits.
 template <class Fx>
 [[gnu::flatten]] inline void wall_forces(WallBatch& b, const ContactLaw& law, double dt) {
   const int count = b.count;
   if constexpr (!Fx::sliding && !Fx::rolling && !Fx::twisting) {
-    for (int l = 0; l < count; ++l) wall_lane<Fx, false>(b, l, law, dt);
+    for (int l = 0; l < count; ++l) law_lane<Fx, false>(b, l, b.geometry(l), law, dt);
   } else {
     int slip[kBatch], slipping = 0;
-    for (int l = 0; l < count; ++l) slip[l] = wall_lane<Fx, true>(b, l, law, dt);
+    for (int l = 0; l < count; ++l) slip[l] = law_lane<Fx, true>(b, l, b.geometry(l), law, dt);
     for (int l = 0; l < count; ++l) slipping += slip[l];
     if (slipping == 0) return;
     for (int l = 0; l < count; ++l)
-      if (slip[l]) wall_lane<Fx, false>(b, l, law, dt);
+      if (slip[l]) law_lane<Fx, false>(b, l, b.geometry(l), law, dt);
   }
 }
 
