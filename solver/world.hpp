@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "block_frontier.hpp"
 #include "cell_grid.hpp"
 #include "effects.hpp"
 #include "material.hpp"
@@ -177,6 +178,7 @@ class World {
   std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
   std::vector<std::uint32_t> gather_start_;   // particle j's slots are at places [gather_start_[j], gather_start_[j+1])
   std::vector<Vec3> cross_F_, cross_T_;
+  BlockFrontier frontier_;  // step_batched's, kept from step to step
 
   std::vector<std::uint8_t> escaped_;
   std::vector<std::uint32_t> pending_order_;  // compaction by remove_escaped: old row of each particle

@@ -83,7 +83,8 @@ void World::step_batched() {
   const double dt = cfg_.dt;
   Vec3* const f = p_.f.data();
   Vec3* const t = p_.t.data();
-  BlockFrontier frontier(std::size_t(std::max<std::int64_t>(blocks, 0)));
+  BlockFrontier& frontier = frontier_;
+  frontier.reset(std::size_t(std::max<std::int64_t>(blocks, 0)));
   StepTally tally;  // touched only by the thread advancing the frontier
   const bool orientation = cfg_.orientation;
   auto integrate = [&](std::size_t b) {

@@ -85,3 +85,18 @@ TEST_CASE("block frontier: no blocks is complete at once", "[frontier]") {
   BlockFrontier frontier(0);
   REQUIRE(frontier.complete());
 }
+
+TEST_CASE("block frontier: one frontier reset between loops of more and fewer blocks", "[frontier]") {
+  BlockFrontier frontier;  // as World keeps it, from step to step
+  for (const std::size_t blocks : {300, 1200, 40, 1200, 0, 700}) {
+    frontier.reset(blocks);
+    Check c(blocks);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+    for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+      volatile double sink = 0;
+      for (int k = 0; k < int((b * 7919) % 97) * 20; ++k) sink = sink + k;
+      finish(frontier, c, std::size_t(b));
+    }
+    require_in_order(c, frontier, blocks);
+  }
+}
