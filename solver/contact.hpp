@@ -52,6 +52,10 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
   return select(len2 == 0.0, u, select(t2 == 0.0, Vec3{}, turned));
 }
 
+// Whether a trial friction force f exceeds its Coulomb limit.
+inline bool slips(const Vec3& f, double limit) { return norm2(f) > limit * limit; }
+inline bool slips(double f, double limit) { return std::fabs(f) > limit; }
+
 // Coulomb limit on a trial friction force f with spring u, stiffness k and
 // dashpot c on velocity vel (step 4 of section 6): u = -(f + c vel)/k keeps
 // the force continuous between sticking and slipping. Where the dashpot
@@ -59,9 +63,6 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
 // against the force and store (c |vel| - |f|)^2 / 2k that no force put in (up
 // to a quarter of the kinetic energy when a rolling sphere touches down):
 // there the spring is left empty instead, and the dashpot carries the force.
-inline bool slips(const Vec3& f, double limit) { return norm2(f) > limit * limit; }
-inline bool slips(double f, double limit) { return std::fabs(f) > limit; }
-
 inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
   const Vec3 f_slip = (limit / std::sqrt(norm2(f))) * f;
   const Vec3 spring_force = f_slip + c * vel;  // = -k u
@@ -82,8 +83,8 @@ inline void coulomb_limit(double& f, double& u, double limit, double k, double c
 }
 
 // The Coulomb limit of a contact_force<Fx, kStuck>: with kStuck it is left
-// out (most contacts of a resting bed stick, and the limit's square roots and
-// divisions are most of the law's cost) and *slipping says whether it would
+// out (most contacts of a resting bed stick, and the limit's square root and
+// divisions are a third of the law's cost) and *slipping says whether it would
 // have acted; where it would not, the result is the full law's, bit for bit.
 template <bool kStuck, class T, class V>
 inline void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool* slipping) {
