@@ -34,6 +34,11 @@ struct MeshGroup {
   std::int8_t sides = 0;
 };
 
+// Velocity of the group's surface at point c (a rigid motion).
+inline Vec3 surface_velocity(const MeshGroup& g, const Vec3& c) {
+  return g.velocity + cross(g.angular_velocity, c - g.centre);
+}
+
 struct Mesh {
   std::vector<Element> elements;
   std::vector<MeshGroup> groups;

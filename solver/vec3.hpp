@@ -45,8 +45,10 @@ inline bool is_finite(const Vec3& a) {
 // Axis-aligned box [lo, hi].
 struct Box {
   Vec3 lo, hi;
+  // NaN is outside. The comparisons are joined without branches (the
+  // integrator asks this of every particle every step).
   bool contains(const Vec3& p) const {
-    return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z;
+    return (p.x >= lo.x) & (p.y >= lo.y) & (p.z >= lo.z) & (p.x <= hi.x) & (p.y <= hi.y) & (p.z <= hi.z);
   }
 };
 

@@ -229,7 +229,7 @@ template <class Fx>
 void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   mesh_touches<Fx>(i, [&](const MeshTouch& t) {
     const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
-    const Vec3 v_wall = group.velocity + cross(group.angular_velocity, t.c - group.centre);
+    const Vec3 v_wall = surface_velocity(group, t.c);
     ContactSprings springs;
     if constexpr (Fx::sliding) springs.u_s = &mesh_pairs_.u_s[t.k];
     if constexpr (Fx::rolling) springs.u_r = &mesh_pairs_.u_r[t.k];
@@ -266,7 +266,7 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
       b.i[l] = std::uint32_t(i);
       b.k[l] = t.k;
       b.set_geometry(l, t.g);
-      b.dv.set(l, p_.v[i] - (group.velocity + cross(group.angular_velocity, t.c - group.centre)));
+      b.dv.set(l, p_.v[i] - surface_velocity(group, t.c));
       if constexpr (Fx::rotation) b.w_i.set(l, p_.w[i]), b.w_j.set(l, group.angular_velocity);
       if constexpr (Fx::sliding) b.u_s.set(l, mesh_pairs_.u_s[t.k]);
       if constexpr (Fx::rolling) b.u_r.set(l, mesh_pairs_.u_r[t.k]);
@@ -313,11 +313,7 @@ template <class Fx, bool kOrientation>
   tally.lo = {std::min(tally.lo.x, moved.x), std::min(tally.lo.y, moved.y), std::min(tally.lo.z, moved.z)};
   tally.hi = {std::max(tally.hi.x, moved.x), std::max(tally.hi.y, moved.y), std::max(tally.hi.z, moved.z)};
   tally.speed2 = std::max(tally.speed2, norm2(v));
-  // In the domain (NaN is not): the comparisons joined without branches.
-  const Box& d = c.domain;
-  const bool inside = (x.x >= d.lo.x) & (x.y >= d.lo.y) & (x.z >= d.lo.z) & (x.x <= d.hi.x) & (x.y <= d.hi.y) &
-                      (x.z <= d.hi.z);
-  if (!inside) {
+  if (!c.domain.contains(x)) {  // NaN fails this too
     escaped_[i] = 1;
     ++tally.escaped;
   }
