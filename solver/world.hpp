@@ -10,6 +10,7 @@
 #include "block_frontier.hpp"
 #include "cell_grid.hpp"
 #include "effects.hpp"
+#include "integrator_lanes.hpp"
 #include "material.hpp"
 #include "mesh.hpp"
 #include "neighbor_list.hpp"
@@ -129,26 +130,9 @@ class World {
   void mesh_forces_batched(std::size_t lo, std::size_t hi);
   template <class Fx>
   void integrate();
-  struct StepTally {
-    double moved2 = 0, speed2 = 0;  // largest |x - x_built|^2 and |v|^2
-    Vec3 lo{kHuge, kHuge, kHuge}, hi{-kHuge, -kHuge, -kHuge};  // componentwise extremes of x - x_built
-    int escaped = 0;
-    static constexpr double kHuge = 1e300;
-  };
-  template <class Fx>
-  double gamma_v(std::size_t i) const;
-  struct StepConstants {
-    double dt;
-    Vec3 gravity;
-    Box domain;
-  };
   template <class Fx, bool kOrientation>
-  void advance_particle(std::size_t i, const StepConstants& c, StepTally& tally);
-  template <class Fx, bool kOrientation>
-  void integrate_particles();
-  template <class Fx, bool kOrientation>
-  void integrate_block(std::size_t lo, std::size_t hi, StepTally& tally);
-  void finish_step(const StepTally& tally);
+  void integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally);
+  void finish_step(const MotionTally& tally);
   void move_mesh();
   void update_face_normals();
   void rebuild(bool sort);

@@ -85,7 +85,7 @@ void World::step_batched() {
   Vec3* const t = p_.t.data();
   BlockFrontier& frontier = frontier_;
   frontier.reset(std::size_t(std::max<std::int64_t>(blocks, 0)));
-  StepTally tally;  // touched only by the thread advancing the frontier
+  MotionTally tally;  // touched only by the thread advancing the frontier
   const bool orientation = cfg_.orientation;
   auto integrate = [&](std::size_t b) {
     if (orientation)
@@ -277,94 +277,49 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
   run();
 }
 
-// Drag rate of particle i: gamma_v = 6 pi eta R / m = 9 eta / (2 rho R^2).
-template <class Fx>
-double World::gamma_v(std::size_t i) const {
-  if constexpr (Fx::drag) return drag_coeff_ * p_.R[i] * p_.inv_m[i];
-  return 0;
-}
-
-// Particle i's translation: the reactions left in slots by earlier blocks
-// (in slot order) added to f and t, then semi-implicit Euler; its
-// displacement since the build, its speed and whether it left the domain go
-// into tally. c holds the step's constants in locals: the stores to the
-// particles would otherwise make the compiler reload them from cfg_.
-// Without kOrientation the spin is advanced here too (advance_spin).
-template <class Fx, bool kOrientation>
-[[gnu::always_inline]] inline void World::advance_particle(std::size_t i, const StepConstants& c, StepTally& tally) {
-  Vec3 f = p_.f[i];
-  [[maybe_unused]] Vec3 t;
-  if constexpr (Fx::rotation) t = p_.t[i];
-  for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-    f -= cross_F_[k];
-    if constexpr (Fx::rotation) t += cross_T_[k];
-  }
-  p_.f[i] = f;
-  if constexpr (Fx::rotation) {
-    p_.t[i] = t;
-    if constexpr (!kOrientation) advance_spin<Fx>(p_.w[i], t * p_.inv_I[i], gamma_v<Fx>(i), c.dt);
-  }
-  Vec3 x = p_.x[i], v = p_.v[i];
-  advance_translation<Fx>(x, v, f * p_.inv_m[i] + c.gravity, gamma_v<Fx>(i), c.dt);
-  p_.x[i] = x;
-  p_.v[i] = v;
-  const Vec3 moved = x - x_built_[i];
-  tally.moved2 = std::max(tally.moved2, norm2(moved));
-  tally.lo = {std::min(tally.lo.x, moved.x), std::min(tally.lo.y, moved.y), std::min(tally.lo.z, moved.z)};
-  tally.hi = {std::max(tally.hi.x, moved.x), std::max(tally.hi.y, moved.y), std::max(tally.hi.z, moved.z)};
-  tally.speed2 = std::max(tally.speed2, norm2(v));
-  if (!c.domain.contains(x)) {  // NaN fails this too
-    escaped_[i] = 1;
-    ++tally.escaped;
-  }
-}
-
 template <class Fx>
 void World::integrate() {
-  if (cfg_.orientation)
-    integrate_particles<Fx, true>();
-  else
-    integrate_particles<Fx, false>();
-}
-
-template <class Fx, bool kOrientation>
-void World::integrate_particles() {
-  const std::int64_t n = std::int64_t(p_.size());
-  StepTally all;
-  double moved2 = 0, speed2 = 0, lo_x = all.lo.x, lo_y = all.lo.y, lo_z = all.lo.z, hi_x = all.hi.x,
-         hi_y = all.hi.y, hi_z = all.hi.z;
-  int escaped = 0;
-  const StepConstants constants{cfg_.dt, cfg_.gravity, cfg_.domain};
-#pragma omp parallel for schedule(static) reduction(max : moved2, speed2, hi_x, hi_y, hi_z) \
-    reduction(min : lo_x, lo_y, lo_z) reduction(+ : escaped) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    StepTally t;
-    advance_particle<Fx, kOrientation>(i, constants, t);
-    if constexpr (Fx::rotation && kOrientation)
-      advance_rotation<Fx>(p_.q[i], p_.w[i], p_.t[i] * p_.inv_I[i], gamma_v<Fx>(i), cfg_.dt);
-    moved2 = std::max(moved2, t.moved2);
-    speed2 = std::max(speed2, t.speed2);
-    lo_x = std::min(lo_x, t.lo.x), lo_y = std::min(lo_y, t.lo.y), lo_z = std::min(lo_z, t.lo.z);
-    hi_x = std::max(hi_x, t.hi.x), hi_y = std::max(hi_y, t.hi.y), hi_z = std::max(hi_z, t.hi.z);
-    escaped += t.escaped;
+  const std::size_t n = p_.size();
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
+  MotionTally all;
+#pragma omp parallel if (blocks > 1)
+  {
+    MotionTally mine;
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+      if (cfg_.orientation)
+        integrate_block<Fx, true>(lo, hi, mine);
+      else
+        integrate_block<Fx, false>(lo, hi, mine);
+    }
+#pragma omp critical
+    all.merge(mine);  // extremes and a count: the same in any order
   }
-  all.moved2 = moved2;
-  all.speed2 = speed2;
-  all.lo = {lo_x, lo_y, lo_z};
-  all.hi = {hi_x, hi_y, hi_z};
-  all.escaped = escaped;
   finish_step(all);
 }
 
-// integrate() for particles [lo, hi): the translation particle by particle,
-// the rotation kLanes particles at a time. The largest displacement and speed
-// and the count of escapes go into total.
+// Particles [lo, hi): the reactions left in slots by earlier blocks (in slot
+// order) added to f and t, then semi-implicit Euler; the extremes of their
+// motion go into tally. The translation and the spin run over the particle
+// arrays, the rotation (with orientation) kLanes particles at a time.
 template <class Fx, bool kOrientation>
-void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
-  StepTally tally = total;  // a local: stores to particles cannot alias it
+void World::integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally) {
   const double dt = cfg_.dt;
-  const StepConstants constants{dt, cfg_.gravity, cfg_.domain};
-  for (std::size_t i = lo; i < hi; ++i) advance_particle<Fx, kOrientation>(i, constants, tally);
+  for (std::size_t i = lo; i < hi; ++i) {
+    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+      p_.f[i] -= cross_F_[k];
+      if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
+    }
+  }
+  const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     p_.f.data(),     p_.t.data(),
+                       x_built_.data(), p_.R.data(), p_.inv_m.data(), p_.inv_I.data(), drag_coeff_};
+  const int outside = tally.outside;
+  advance_translations<Fx>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally);
+  if (tally.outside != outside)
+    for (std::size_t i = lo; i < hi; ++i) escaped_[i] |= !cfg_.domain.contains(p_.x[i]);
+  if constexpr (Fx::rotation && !kOrientation) advance_spins<Fx>(a, lo, hi, dt);
   if constexpr (Fx::rotation && kOrientation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
       RotationLanes s;
@@ -375,7 +330,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
         s.q.set(l, p_.q[i]);
         s.T.set(l, p_.t[i]);
         s.inv_I[l] = p_.inv_I[i];
-        s.gamma_v[l] = gamma_v<Fx>(i);
+        s.gamma_v[l] = drag_rate<Fx>(drag_coeff_, p_.R[i], p_.inv_m[i]);
       }
       advance_rotation_lanes<Fx>(s, dt);
       for (int l = 0; l < m; ++l) {
@@ -389,10 +344,9 @@ void World::integrate_block(std::size_t lo, std::size_t hi, StepTally& total) {
       }
     }
   }
-  total = tally;
 }
 
-void World::finish_step(const StepTally& tally) {
+void World::finish_step(const MotionTally& tally) {
   moved_ = std::sqrt(tally.moved2);
   max_speed_ = std::sqrt(tally.speed2);
   // Did some particle move more than half its radius? Only when the fastest
@@ -411,7 +365,7 @@ void World::finish_step(const StepTally& tally) {
   const double pairs_moved = std::min(2 * moved_, std::sqrt(norm2(tally.hi - tally.lo)));
   if (pairs_moved > cfg_.skin) need_rebuild_ = true;
   if ((cfg_.effects & kMesh) && moved_ > cfg_.skin) need_rebuild_ = true;
-  if (tally.escaped) remove_escaped();
+  if (tally.outside) remove_escaped();
 }
 
 template <unsigned E>
