@@ -1,5 +1,6 @@
-// Particle-particle contacts in batches. The force loop gathers the pairs
-// that touch into plain arrays (one lane per pair), contact_forces runs the
+// Particle-particle contacts in batches. The force loop collects the pairs
+// that touch into plain arrays (one lane per pair: i, j, k, d and |d|^2),
+// gather_lanes fills in the rest of each lane's state, contact_forces runs the
 // contact law of contact.hpp over the batch in a loop the compiler vectorises
 // (the law has no branches around its arithmetic), and the loop scatters the
 // results in pair order. Each lane does the operations of contact_geometry,
@@ -29,6 +30,40 @@ struct PairBatch {
   // out: what i receives (F, T_i) and what j receives (-F, T_j)
   Lanes3<kBatch> F, T_i, T_j;
 };
+
+// Where the lanes of a PairBatch read their state: the particle arrays, by
+// the lane's i and j, and the springs of the pair list, by its k.
+struct PairSources {
+  const Vec3 *v, *w;
+  const double *R, *inv_m;
+  const Vec3 *u_s, *u_r;
+  const double* u_t;
+};
+
+// Fills the lanes [0, b.count) whose i, j, k, d and dist2 are set: radii,
+// inverse masses, v_i - v_j, w_i, w_j and the springs. One vector gather
+// per value and lanes, in place of a load and a store per value and lane.
+// The lanes are written and the sources only read (omp simd: they do not
+// overlap), each value component by component (a whole-Vec3 copy would
+// keep the loop scalar).
+template <class Fx>
+inline void gather_lanes(PairBatch& b, const PairSources& src) {
+  const int count = b.count;
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    const std::uint32_t i = b.i[l], j = b.j[l], k = b.k[l];
+    b.R_i[l] = src.R[i], b.R_j[l] = src.R[j];
+    b.inv_m_i[l] = src.inv_m[i], b.inv_m_j[l] = src.inv_m[j];
+    b.dv.x[l] = src.v[i].x - src.v[j].x, b.dv.y[l] = src.v[i].y - src.v[j].y, b.dv.z[l] = src.v[i].z - src.v[j].z;
+    if constexpr (Fx::rotation) {
+      b.w_i.x[l] = src.w[i].x, b.w_i.y[l] = src.w[i].y, b.w_i.z[l] = src.w[i].z;
+      b.w_j.x[l] = src.w[j].x, b.w_j.y[l] = src.w[j].y, b.w_j.z[l] = src.w[j].z;
+    }
+    if constexpr (Fx::sliding) b.u_s.x[l] = src.u_s[k].x, b.u_s.y[l] = src.u_s[k].y, b.u_s.z[l] = src.u_s[k].z;
+    if constexpr (Fx::rolling) b.u_r.x[l] = src.u_r[k].x, b.u_r.y[l] = src.u_r[k].y, b.u_r.z[l] = src.u_r[k].z;
+    if constexpr (Fx::twisting) b.u_t[l] = src.u_t[k];
+  }
+}
 
 // The law on lane l of a batch (PairBatch, or WallBatch of wall_batch.hpp)
 // with geometry g: springs read from the lane and advanced in place, F and

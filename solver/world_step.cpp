@@ -87,6 +87,8 @@ void World::step_batched() {
   frontier.reset(std::size_t(std::max<std::int64_t>(blocks, 0)));
   MotionTally tally;  // touched only by the thread advancing the frontier
   const bool orientation = cfg_.orientation;
+  const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
+                            pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
   auto integrate = [&](std::size_t b) {
     if (orientation)
       integrate_block<Fx, true>(b * B, std::min(n, (b + 1) * B), tally);
@@ -103,6 +105,7 @@ void World::step_batched() {
     }
     PairBatch batch;
     auto run_batch = [&] {
+      gather_lanes<Fx>(batch, sources);
       contact_forces<Fx>(batch, law_pp_, dt);
       for (int l = 0; l < batch.count; ++l) {
         const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
@@ -146,15 +149,6 @@ void World::step_batched() {
         batch.slot[l] = s;
         batch.d.set(l, d);
         batch.dist2[l] = dist2;
-        batch.R_i[l] = R_i;
-        batch.R_j[l] = p_.R[j];
-        batch.inv_m_i[l] = p_.inv_m[i];
-        batch.inv_m_j[l] = p_.inv_m[j];
-        batch.dv.set(l, p_.v[i] - p_.v[j]);
-        if constexpr (Fx::rotation) batch.w_i.set(l, p_.w[i]), batch.w_j.set(l, p_.w[j]);
-        if constexpr (Fx::sliding) batch.u_s.set(l, pairs_.u_s[k]);
-        if constexpr (Fx::rolling) batch.u_r.set(l, pairs_.u_r[k]);
-        if constexpr (Fx::twisting) batch.u_t[l] = pairs_.u_t[k];
         if (batch.count == kBatch) run_batch();
       }
     }
