@@ -67,6 +67,7 @@ BedResult run_bed(const BedSpec& s, const Progress& progress) {
   c.radius_max = kBeadRmax;
   c.block_size = s.block_size;
   c.sort_interval = s.sort_interval;
+  c.parallel_min = 0;  // the dials sweep checks these beds on two threads
   auto w = std::make_shared<World>(c, box_mesh({0, 0, 0}, {W, W, H}, false));
   Rng rng(s.seed);
   for (int k = 0; k < s.n; ++k) {

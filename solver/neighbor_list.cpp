@@ -128,21 +128,34 @@ void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const P
 
 void compact_history(const PairList& list, PairList& out) {
   const bool s = !list.u_s.empty(), r = !list.u_r.empty(), t = !list.u_t.empty();
-  out.start.assign(list.rows() + 1, 0);
-  out.other.clear();
-  out.u_s.clear();
-  out.u_r.clear();
-  out.u_t.clear();
-  for (std::size_t i = 0; i < list.rows(); ++i) {
+  const auto kept = [&](std::uint32_t k) {  // a zero spring is what a new pair starts with
+    return (s && norm2(list.u_s[k]) != 0) || (r && norm2(list.u_r[k]) != 0) || (t && list.u_t[k] != 0);
+  };
+  const std::int64_t n = std::int64_t(list.rows());
+  out.start.assign(std::size_t(n) + 1, 0);
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) count += kept(k);
+    out.start[i + 1] = count;
+  }
+  for (std::int64_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  const std::size_t total = out.start[n];
+  out.other.resize(total);
+  out.u_s.resize(s ? total : 0);
+  out.u_r.resize(r ? total : 0);
+  out.u_t.resize(t ? total : 0);
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::uint32_t to = out.start[i];
     for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
-      const bool kept = (s && norm2(list.u_s[k]) != 0) || (r && norm2(list.u_r[k]) != 0) || (t && list.u_t[k] != 0);
-      if (!kept) continue;  // a zero spring is what a new pair starts with
-      out.other.push_back(list.other[k]);
-      if (s) out.u_s.push_back(list.u_s[k]);
-      if (r) out.u_r.push_back(list.u_r[k]);
-      if (t) out.u_t.push_back(list.u_t[k]);
+      if (!kept(k)) continue;
+      out.other[to] = list.other[k];
+      if (s) out.u_s[to] = list.u_s[k];
+      if (r) out.u_r[to] = list.u_r[k];
+      if (t) out.u_t[to] = list.u_t[k];
+      ++to;
     }
-    out.start[i + 1] = std::uint32_t(out.other.size());
   }
 }
 

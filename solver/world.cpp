@@ -220,14 +220,19 @@ void World::build_blocks() {
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::size_t blocks = (n + B - 1) / B;
   cross_start_.assign(blocks + 1, 0);
-  std::vector<std::uint32_t> target;
+  std::vector<std::uint32_t> target, last_read(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t hi = std::min(n, (b + 1) * B);
+    std::size_t j_max = b * B;
     for (std::size_t i = b * B; i < hi; ++i)
-      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+        j_max = std::max<std::size_t>(j_max, pairs_.other[k]);
         if (pairs_.other[k] >= hi) target.push_back(pairs_.other[k]);
+      }
     cross_start_[b + 1] = static_cast<std::uint32_t>(target.size());
+    last_read[b] = static_cast<std::uint32_t>(j_max / B);
   }
+  block_readers_.set(std::move(last_read));
   gather_start_.assign(n + 1, 0);
   for (std::uint32_t j : target) ++gather_start_[j + 1];
   for (std::size_t j = 0; j < n; ++j) gather_start_[j + 1] += gather_start_[j];

@@ -7,7 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "block_frontier.hpp"
+#include "block_queue.hpp"
+#include "block_readers.hpp"
 #include "cell_grid.hpp"
 #include "effects.hpp"
 #include "integrator_lanes.hpp"
@@ -30,6 +31,10 @@ struct WorldConfig {
   double radius_min = 0, radius_max = 0;  // radii to expect (spawns); 0 = from the particles
   int block_size = 512;         // particles per force block; fixed, so results do not depend on threads
   int sort_interval = 1000;     // steps between reorderings by cell
+  // A step over fewer particles runs on one thread: a team of threads that
+  // meets every step costs more than it saves there, and far more when
+  // other programs share the cores. Results do not depend on it.
+  int parallel_min = 2048;
   // Vectorised integrator and batched contact kernel (solver/*_lanes.hpp,
   // contact_batch.hpp); false runs the straightforward per-particle and
   // per-pair loops. Both give bit for bit the same results (tests check it).
@@ -162,7 +167,12 @@ class World {
   std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
   std::vector<std::uint32_t> gather_start_;   // particle j's slots are at places [gather_start_[j], gather_start_[j+1])
   std::vector<Vec3> cross_F_, cross_T_;
-  BlockFrontier frontier_;  // step_batched's, kept from step to step
+  BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
+  struct alignas(64) ThreadTally {  // one per thread, a cache line apart
+    MotionTally t;
+  };
+  std::vector<ThreadTally> thread_tallies_;
+  BlockQueue block_queue_;  // which thread force-computes which block
 
   std::vector<std::uint8_t> escaped_;
   std::vector<std::uint32_t> pending_order_;  // compaction by remove_escaped: old row of each particle

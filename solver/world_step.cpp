@@ -6,7 +6,10 @@
 #include <cmath>
 #include <utility>
 
-#include "block_frontier.hpp"
+#include <omp.h>
+
+#include "block_queue.hpp"
+#include "block_readers.hpp"
 #include "contact.hpp"
 #include "contact_batch.hpp"
 #include "effects.hpp"
@@ -28,7 +31,7 @@ void World::compute_forces() {
   Vec3* const f = p_.f.data();
   Vec3* const t = p_.t.data();
 
-#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -72,9 +75,12 @@ void World::compute_forces() {
 // The step of compute_forces() and integrate() in one pass: the touching
 // pairs of each block are gathered into batches for the vectorised kernel
 // (contact_batch.hpp) and their results added in pair order, so the sums are
-// those of compute_forces. A block is integrated as soon as every block up to
-// it has its forces (earlier blocks read its particles as partners; later
-// ones never do), while its particles are still in cache.
+// those of compute_forces. A block is integrated as soon as every block that
+// reads its particles as partners has its forces (BlockReaders), by the
+// thread that finished the last of them, while its forces are still in that
+// core's cache. Each thread takes its own run of consecutive blocks, the
+// same from step to step, so that a block's state mostly stays with one
+// core, and then helps with what is left of the others (BlockQueue).
 template <class Fx>
 void World::step_batched() {
   const std::size_t n = p_.size();
@@ -83,83 +89,95 @@ void World::step_batched() {
   const double dt = cfg_.dt;
   Vec3* const f = p_.f.data();
   Vec3* const t = p_.t.data();
-  BlockFrontier& frontier = frontier_;
-  frontier.reset(std::size_t(std::max<std::int64_t>(blocks, 0)));
-  MotionTally tally;  // touched only by the thread advancing the frontier
+  BlockReaders& readers = block_readers_;
+  assert(readers.blocks() == std::size_t(std::max<std::int64_t>(blocks, 0)));
+  readers.reset();
+  const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
+  if (thread_tallies_.size() < threads) thread_tallies_.resize(threads);
+  for (ThreadTally& tt : thread_tallies_) tt.t = MotionTally{};
   const bool orientation = cfg_.orientation;
   const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
                             pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
   auto integrate = [&](std::size_t b) {
+    MotionTally& tally = thread_tallies_[std::size_t(omp_get_thread_num())].t;
     if (orientation)
       integrate_block<Fx, true>(b * B, std::min(n, (b + 1) * B), tally);
     else
       integrate_block<Fx, false>(b * B, std::min(n, (b + 1) * B), tally);
   };
 
-#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
-    for (std::size_t i = lo; i < hi; ++i) {
-      f[i] = {};
-      if constexpr (Fx::rotation) t[i] = {};
-    }
-    PairBatch batch;
-    auto run_batch = [&] {
-      gather_lanes<Fx>(batch, sources);
-      contact_forces<Fx>(batch, law_pp_, dt);
-      for (int l = 0; l < batch.count; ++l) {
-        const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
-        const Vec3 F = batch.F.get(l);
-        f[i] += F;
-        if constexpr (Fx::rotation) t[i] += batch.T_i.get(l);
-        if (s == kNoIndex) {
-          f[j] -= F;
-          if constexpr (Fx::rotation) t[j] += batch.T_j.get(l);
-        } else {
-          cross_F_[s] = F;
-          if constexpr (Fx::rotation) cross_T_[s] = batch.T_j.get(l);
-        }
-        if constexpr (Fx::sliding) pairs_.u_s[k] = batch.u_s.get(l);
-        if constexpr (Fx::rolling) pairs_.u_r[k] = batch.u_r.get(l);
-        if constexpr (Fx::twisting) pairs_.u_t[k] = batch.u_t[l];
+  BlockQueue& queue = block_queue_;
+  queue.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
+#pragma omp parallel if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
+  {
+    const std::size_t me = std::size_t(omp_get_thread_num());
+    std::size_t b;
+    while (queue.next(me, b)) {
+      const std::size_t lo = b * B, hi = std::min(n, lo + B);
+      for (std::size_t i = lo; i < hi; ++i) {
+        f[i] = {};
+        if constexpr (Fx::rotation) t[i] = {};
       }
-      batch.count = 0;
-    };
-    std::uint32_t slot = cross_start_[b];
-    for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 x_i = p_.x[i];
-      const double R_i = p_.R[i];
-      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-        const std::uint32_t j = pairs_.other[k];
-        const std::uint32_t s = j < hi ? kNoIndex : slot_place_[slot++];
-        const Vec3 d = x_i - p_.x[j];
-        const double reach = R_i + p_.R[j], dist2 = norm2(d);
-        if (dist2 >= reach * reach) {  // within the skin, not touching
-          pairs_.erase_history(k);
-          if (s != kNoIndex) {
-            cross_F_[s] = {};
-            if constexpr (Fx::rotation) cross_T_[s] = {};
+      PairBatch batch;
+      auto run_batch = [&] {
+        gather_lanes<Fx>(batch, sources);
+        contact_forces<Fx>(batch, law_pp_, dt);
+        for (int l = 0; l < batch.count; ++l) {
+          const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
+          const Vec3 F = batch.F.get(l);
+          f[i] += F;
+          if constexpr (Fx::rotation) t[i] += batch.T_i.get(l);
+          if (s == kNoIndex) {
+            f[j] -= F;
+            if constexpr (Fx::rotation) t[j] += batch.T_j.get(l);
+          } else {
+            cross_F_[s] = F;
+            if constexpr (Fx::rotation) cross_T_[s] = batch.T_j.get(l);
           }
-          continue;
+          if constexpr (Fx::sliding) pairs_.u_s[k] = batch.u_s.get(l);
+          if constexpr (Fx::rolling) pairs_.u_r[k] = batch.u_r.get(l);
+          if constexpr (Fx::twisting) pairs_.u_t[k] = batch.u_t[l];
         }
-        const int l = batch.count++;
-        batch.k[l] = k;
-        batch.i[l] = std::uint32_t(i);
-        batch.j[l] = j;
-        batch.slot[l] = s;
-        batch.d.set(l, d);
-        batch.dist2[l] = dist2;
-        if (batch.count == kBatch) run_batch();
+        batch.count = 0;
+      };
+      std::uint32_t slot = cross_start_[b];
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 x_i = p_.x[i];
+        const double R_i = p_.R[i];
+        for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+          const std::uint32_t j = pairs_.other[k];
+          const std::uint32_t s = j < hi ? kNoIndex : slot_place_[slot++];
+          const Vec3 d = x_i - p_.x[j];
+          const double reach = R_i + p_.R[j], dist2 = norm2(d);
+          if (dist2 >= reach * reach) {  // within the skin, not touching
+            pairs_.erase_history(k);
+            if (s != kNoIndex) {
+              cross_F_[s] = {};
+              if constexpr (Fx::rotation) cross_T_[s] = {};
+            }
+            continue;
+          }
+          const int l = batch.count++;
+          batch.k[l] = k;
+          batch.i[l] = std::uint32_t(i);
+          batch.j[l] = j;
+          batch.slot[l] = s;
+          batch.d.set(l, d);
+          batch.dist2[l] = dist2;
+          if (batch.count == kBatch) run_batch();
+        }
       }
+      run_batch();
+      // Mesh forces come last in each particle's sum, as in compute_forces:
+      // no pair after particle i's own row adds to f[i].
+      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi);
+      readers.finished(b, integrate);
     }
-    run_batch();
-    // Mesh forces come last in each particle's sum, as in compute_forces:
-    // no pair after particle i's own row adds to f[i].
-    if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi);
-    frontier.finished(std::size_t(b), integrate);
   }
-  assert(frontier.complete());
-  finish_step(tally);
+  assert(readers.complete());
+  MotionTally all;
+  for (std::size_t k = 0; k < threads; ++k) all.merge(thread_tallies_[k].t);  // extremes and a count: any order
+  finish_step(all);
 }
 
 // Particle i against the mesh: every candidate's geometry first, ghost
@@ -277,7 +295,7 @@ void World::integrate() {
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   MotionTally all;
-#pragma omp parallel if (blocks > 1)
+#pragma omp parallel if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
   {
     MotionTally mine;
 #pragma omp for schedule(static)

@@ -18,6 +18,7 @@ World box_fill(double skin) {
   c.material.viscosity = 1e-3;
   c.gravity = {0, 0, -9.81};
   c.block_size = 32;  // many blocks, many pairs across blocks
+  c.parallel_min = 0;  // two threads, however few particles
   c.sort_interval = 300;
   c.skin = skin;
   c.domain = {{-0.1, -0.1, -0.01}, {0.1, 0.1, 0.3}};

@@ -1,0 +1,174 @@
+// How step_batched schedules its blocks.
+// BlockReaders (solver/block_readers.hpp): blocks finished in any order, on
+// any number of threads, are each advanced exactly once, never before every
+// block that reads them has finished, and all of them by the end.
+// BlockQueue (solver/block_queue.hpp): every block is handed out exactly
+// once, a thread alone runs its own run first, in order, and the runs of
+// threads that never come are taken by the others.
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <random>
+#include <vector>
+
+#include <catch2/catch.hpp>
+#include "solver/block_queue.hpp"
+#include "solver/block_readers.hpp"
+
+using tinydem::BlockQueue;
+using tinydem::BlockReaders;
+
+namespace {
+
+// last_read[a] in [a, a + reach], capped at the last block.
+std::vector<std::uint32_t> random_reads(std::size_t blocks, int reach, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<std::uint32_t> last_read(blocks);
+  for (std::size_t a = 0; a < blocks; ++a)
+    last_read[a] = std::uint32_t(std::min<std::size_t>(blocks - 1, a + rng() % (reach + 1)));
+  return last_read;
+}
+
+struct Check {
+  std::vector<std::atomic<int>> finished, advanced;
+  std::atomic<int> early{0};
+  explicit Check(std::size_t blocks) : finished(blocks), advanced(blocks) {}
+};
+
+void finish(BlockReaders& readers, const std::vector<std::uint32_t>& last_read, Check& c, std::size_t a) {
+  c.finished[a].store(1);
+  readers.finished(a, [&](std::size_t b) {
+    // Every reader of b (a' <= b with last_read[a'] >= b) has finished.
+    for (std::size_t r = 0; r <= b; ++r)
+      if (last_read[r] >= b && !c.finished[r].load()) c.early.fetch_add(1);
+    c.advanced[b].fetch_add(1);
+  });
+}
+
+void require_each_once(const Check& c, const BlockReaders& readers) {
+  REQUIRE(readers.complete());
+  REQUIRE(c.early.load() == 0);
+  for (const auto& a : c.advanced) REQUIRE(a.load() == 1);
+}
+
+}  // namespace
+
+TEST_CASE("block readers: blocks finished in shuffled order are advanced once, after their last reader",
+          "[readers]") {
+  const std::size_t blocks = 60;
+  const std::vector<std::uint32_t> last_read = random_reads(blocks, 3, 7);
+  BlockReaders readers;
+  readers.set(last_read);
+  std::vector<std::size_t> order(blocks);
+  for (std::size_t k = 0; k < blocks; ++k) order[k] = blocks - 1 - k;
+  for (int shuffle = 0; shuffle < 4; ++shuffle) {
+    if (shuffle > 0) std::shuffle(order.begin(), order.end(), std::mt19937(shuffle));
+    readers.reset();
+    Check c(blocks);
+    for (std::size_t k = 0; k < blocks; ++k) {
+      finish(readers, last_read, c, order[k]);
+      // A block is advanced exactly when all of its readers have finished.
+      for (std::size_t b = 0; b < blocks; ++b) {
+        bool ready = true;
+        for (std::size_t r = 0; r <= b; ++r) ready = ready && (last_read[r] < b || c.finished[r].load());
+        REQUIRE(c.advanced[b].load() == (ready ? 1 : 0));
+      }
+    }
+    require_each_once(c, readers);
+  }
+}
+
+TEST_CASE("block readers: threads finishing blocks at once advance each block once", "[readers]") {
+  const std::size_t blocks = 2000;
+  for (int threads : {2, 4, 8}) {
+    for (int round = 0; round < 10; ++round) {
+      const std::vector<std::uint32_t> last_read = random_reads(blocks, 1 + round % 4, unsigned(round));
+      BlockReaders readers;
+      readers.set(last_read);
+      readers.reset();
+      Check c(blocks);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+      for (std::int64_t a = 0; a < std::int64_t(blocks); ++a) {
+        // Uneven work, so that blocks finish out of order.
+        volatile double sink = 0;
+        for (int k = 0; k < int((a * 7919 + round * 104729) % 97) * 20; ++k) sink = sink + k;
+        finish(readers, last_read, c, std::size_t(a));
+      }
+      require_each_once(c, readers);
+    }
+  }
+}
+
+TEST_CASE("block readers: no blocks is complete at once", "[readers]") {
+  BlockReaders readers;
+  readers.set({});
+  readers.reset();
+  REQUIRE(readers.complete());
+}
+
+TEST_CASE("block readers: one object set and reset between loops of more and fewer blocks", "[readers]") {
+  BlockReaders readers;  // as World keeps it, from step to step
+  for (const std::size_t blocks : {300, 1200, 40, 1200, 0, 700}) {
+    const std::vector<std::uint32_t> last_read = random_reads(blocks, 2, unsigned(blocks));
+    readers.set(last_read);
+    for (int step = 0; step < 3; ++step) {
+      readers.reset();
+      Check c(blocks);
+#pragma omp parallel for schedule(static) num_threads(2)
+      for (std::int64_t a = 0; a < std::int64_t(blocks); ++a) finish(readers, last_read, c, std::size_t(a));
+      require_each_once(c, readers);
+    }
+  }
+}
+
+TEST_CASE("block queue: one thread takes its own run in order, then the others' from their backs", "[queue]") {
+  BlockQueue queue;
+  queue.reset(10, 2);  // runs [0, 5) and [5, 10)
+  std::vector<std::size_t> got;
+  std::size_t b;
+  while (queue.next(0, b)) got.push_back(b);
+  REQUIRE(got == std::vector<std::size_t>{0, 1, 2, 3, 4, 9, 8, 7, 6, 5});
+  queue.reset(10, 2);
+  got.clear();
+  while (queue.next(1, b)) got.push_back(b);
+  REQUIRE(got == std::vector<std::size_t>{5, 6, 7, 8, 9, 4, 3, 2, 1, 0});
+}
+
+TEST_CASE("block queue: threads taking blocks at once get each block once", "[queue]") {
+  BlockQueue queue;  // one queue over loops of more and fewer blocks, as World keeps it
+  for (const std::size_t blocks : {0, 1, 3, 2000, 40, 2000, 700}) {
+    for (int threads : {1, 2, 3, 8}) {
+      for (std::size_t runs : {std::size_t(threads), std::size_t(threads) + 2}) {  // more runs than threads: some never come
+        queue.reset(blocks, runs);
+        std::vector<std::atomic<int>> taken(blocks);
+#pragma omp parallel num_threads(threads)
+        {
+          std::size_t b;
+          while (queue.next(std::size_t(omp_get_thread_num()), b)) {
+            volatile double sink = 0;  // uneven work
+            for (int k = 0; k < int((b * 7919) % 97) * 10; ++k) sink = sink + k;
+            taken[b].fetch_add(1);
+          }
+        }
+        for (const auto& t : taken) REQUIRE(t.load() == 1);
+      }
+    }
+  }
+}
+
+TEST_CASE("block readers: a copy has the same reads", "[readers]") {
+  const std::size_t blocks = 30;
+  const std::vector<std::uint32_t> last_read = random_reads(blocks, 3, 11);
+  BlockReaders original;
+  original.set(last_read);
+  BlockReaders copy(original), assigned;
+  assigned = original;
+  for (BlockReaders* readers : {&copy, &assigned}) {
+    REQUIRE(readers->blocks() == blocks);
+    readers->reset();
+    Check c(blocks);
+    for (std::size_t a = 0; a < blocks; ++a) finish(*readers, last_read, c, a);
+    require_each_once(c, *readers);
+  }
+}
