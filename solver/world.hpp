@@ -137,6 +137,11 @@ class World {
   void integrate();
   template <class Fx, bool kOrientation>
   void integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally);
+  template <class Fx>
+  void integrate_block_number(std::size_t b);
+  bool parallel_step(std::int64_t blocks) const;  // a team of threads for this step (parallel_min)
+  std::size_t reset_thread_tallies();             // returns the thread count they are sized for
+  MotionTally merged_thread_tallies() const;
   void finish_step(const MotionTally& tally);
   void move_mesh();
   void update_face_normals();

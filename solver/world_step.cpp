@@ -31,7 +31,7 @@ void World::compute_forces() {
   Vec3* const f = p_.f.data();
   Vec3* const t = p_.t.data();
 
-#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_step(blocks))
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -92,23 +92,14 @@ void World::step_batched() {
   BlockReaders& readers = block_readers_;
   assert(readers.blocks() == std::size_t(std::max<std::int64_t>(blocks, 0)));
   readers.reset();
-  const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
-  if (thread_tallies_.size() < threads) thread_tallies_.resize(threads);
-  for (ThreadTally& tt : thread_tallies_) tt.t = MotionTally{};
-  const bool orientation = cfg_.orientation;
+  const std::size_t threads = reset_thread_tallies();
   const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
                             pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
-  auto integrate = [&](std::size_t b) {
-    MotionTally& tally = thread_tallies_[std::size_t(omp_get_thread_num())].t;
-    if (orientation)
-      integrate_block<Fx, true>(b * B, std::min(n, (b + 1) * B), tally);
-    else
-      integrate_block<Fx, false>(b * B, std::min(n, (b + 1) * B), tally);
-  };
+  auto integrate = [&](std::size_t b) { integrate_block_number<Fx>(b); };
 
   BlockQueue& queue = block_queue_;
   queue.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
-#pragma omp parallel if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
+#pragma omp parallel if (parallel_step(blocks))
   {
     const std::size_t me = std::size_t(omp_get_thread_num());
     std::size_t b;
@@ -175,9 +166,7 @@ void World::step_batched() {
     }
   }
   assert(readers.complete());
-  MotionTally all;
-  for (std::size_t k = 0; k < threads; ++k) all.merge(thread_tallies_[k].t);  // extremes and a count: any order
-  finish_step(all);
+  finish_step(merged_thread_tallies());
 }
 
 // Particle i against the mesh: every candidate's geometry first, ghost
@@ -291,25 +280,24 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
 
 template <class Fx>
 void World::integrate() {
-  const std::size_t n = p_.size();
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
-  MotionTally all;
-#pragma omp parallel if (blocks > 1 && n >= std::size_t(std::max(0, cfg_.parallel_min)))
-  {
-    MotionTally mine;
-#pragma omp for schedule(static)
-    for (std::int64_t b = 0; b < blocks; ++b) {
-      const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
-      if (cfg_.orientation)
-        integrate_block<Fx, true>(lo, hi, mine);
-      else
-        integrate_block<Fx, false>(lo, hi, mine);
-    }
-#pragma omp critical
-    all.merge(mine);  // extremes and a count: the same in any order
-  }
-  finish_step(all);
+  reset_thread_tallies();
+#pragma omp parallel for schedule(static) if (parallel_step(blocks))
+  for (std::int64_t b = 0; b < blocks; ++b) integrate_block_number<Fx>(std::size_t(b));
+  finish_step(merged_thread_tallies());
+}
+
+// Block b, with the orientation setting of the run, its extremes into the
+// calling thread's tally.
+template <class Fx>
+void World::integrate_block_number(std::size_t b) {
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
+  MotionTally& tally = thread_tallies_[std::size_t(omp_get_thread_num())].t;
+  if (cfg_.orientation)
+    integrate_block<Fx, true>(lo, hi, tally);
+  else
+    integrate_block<Fx, false>(lo, hi, tally);
 }
 
 // Particles [lo, hi): the reactions left in slots by earlier blocks (in slot
@@ -356,6 +344,23 @@ void World::integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally) 
       }
     }
   }
+}
+
+bool World::parallel_step(std::int64_t blocks) const {
+  return blocks > 1 && p_.size() >= std::size_t(std::max(0, cfg_.parallel_min));
+}
+
+std::size_t World::reset_thread_tallies() {
+  const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
+  if (thread_tallies_.size() < threads) thread_tallies_.resize(threads);
+  for (ThreadTally& tt : thread_tallies_) tt.t = MotionTally{};
+  return threads;
+}
+
+MotionTally World::merged_thread_tallies() const {
+  MotionTally all;
+  for (const ThreadTally& tt : thread_tallies_) all.merge(tt.t);  // extremes and a count: any order
+  return all;
 }
 
 void World::finish_step(const MotionTally& tally) {
