@@ -62,6 +62,9 @@ class BlockReaders {
     return true;
   }
 
+  // Readers of b not yet finished (for a block being worked on: at least 1).
+  std::uint32_t pending(std::size_t b) const { return pending_[b].load(std::memory_order_acquire); }
+
   std::size_t blocks() const { return last_read_.size(); }
 
  private:

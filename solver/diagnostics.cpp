@@ -82,7 +82,8 @@ std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items
 World::Memory World::memory() const {
   Memory m;
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.q) + bytes(p_.R) + bytes(p_.inv_m) +
-                bytes(p_.inv_I) + bytes(p_.id) + bytes(p_.f) + bytes(p_.t) + bytes(x_built_) + bytes(escaped_);
+                bytes(p_.inv_I) + bytes(p_.id) + bytes(f_) + bytes(t_) + bytes(x_built_) + bytes(escaped_);
+  for (const ThreadScratch& s : thread_scratch_) m.particles += bytes(s.f) + bytes(s.t);
   for (const PairList* l : {&pairs_, &mesh_pairs_, &history_}) {
     m.pair_lists += list_bytes(*l);
     m.springs += spring_bytes(*l);

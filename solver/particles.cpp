@@ -17,8 +17,6 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
   inv_m.push_back(1.0 / m);
   inv_I.push_back(1.0 / (0.4 * m * R_ * R_));
   id.push_back(id_);
-  f.emplace_back();
-  t.emplace_back();
 }
 
 namespace {
@@ -39,8 +37,6 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   gather(inv_m, order);
   gather(inv_I, order);
   gather(id, order);
-  std::vector<Vec3>(order.size()).swap(f);  // fresh, so that no capacity is left over from push_back
-  std::vector<Vec3>(order.size()).swap(t);
 }
 
 }  // namespace tinydem

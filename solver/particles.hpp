@@ -14,7 +14,6 @@ struct Particles {
   std::vector<Quat> q;         // orientation, body -> world
   std::vector<double> R, inv_m, inv_I;
   std::vector<std::uint32_t> id;
-  std::vector<Vec3> f, t;      // force and torque of the current step
 
   std::size_t size() const { return x.size(); }
 

@@ -208,6 +208,9 @@ void World::rebuild(bool sort) {
   mesh_dirty_ = false;
 
   x_built_ = p_.x;
+  // Their values do not matter: each block zeroes its own before use.
+  f_.resize(n);
+  t_.resize((cfg_.effects & kRotation) ? n : 0);
   moved_ = 0;
   escaped_.assign(n, 0);
   build_blocks();

@@ -113,15 +113,29 @@ class World {
   void restore(const WorldState& s);
 
   Energies energies() const;
+  // The contact and mesh force and torque on each particle as the world
+  // stands: what the next step applies besides gravity and drag. The step
+  // keeps no whole-world force arrays; this costs a copy of the world and a
+  // force pass.
+  struct Forces {
+    std::vector<Vec3> f, t;  // by particle index, as particles()
+  };
+  Forces forces() const;
   Vec3 momentum() const;
   Vec3 angular_momentum() const;  // about the origin, spin included
 
  private:
   template <unsigned E>
   void step_impl();
-  template <std::size_t... E>
-  static constexpr std::array<void (World::*)(), sizeof...(E)> make_step_table(std::index_sequence<E...>) {
-    return {&World::step_impl<canonical_effects(E)>...};
+  template <unsigned E>
+  void forces_impl();
+  // The step (kStep) or the force pass of forces(), one per effect set.
+  template <bool kStep, std::size_t... E>
+  static constexpr std::array<void (World::*)(), sizeof...(E)> make_table(std::index_sequence<E...>) {
+    if constexpr (kStep)
+      return {&World::step_impl<canonical_effects(E)>...};
+    else
+      return {&World::forces_impl<canonical_effects(E)>...};
   }
   template <class Fx>
   void compute_forces();
@@ -132,15 +146,18 @@ class World {
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   template <class Fx>
-  void mesh_forces_batched(std::size_t lo, std::size_t hi);
+  void mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t);
   template <class Fx>
   void integrate();
+  // f and t: the forces and torques of the block's particles, at their indices.
   template <class Fx, bool kOrientation>
-  void integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally);
+  void integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, MotionTally& tally);
   template <class Fx>
-  void integrate_block_number(std::size_t b);
+  void integrate_block_number(std::size_t b, Vec3* f, Vec3* t);
+  template <class Fx>
+  void add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const;  // left in slots by earlier blocks
   bool parallel_step(std::int64_t blocks) const;  // a team of threads for this step (parallel_min)
-  std::size_t reset_thread_tallies();             // returns the thread count they are sized for
+  std::size_t reset_thread_scratch();             // returns the thread count it is sized for
   MotionTally merged_thread_tallies() const;
   void finish_step(const MotionTally& tally);
   void move_mesh();
@@ -173,10 +190,19 @@ class World {
   std::vector<std::uint32_t> gather_start_;   // particle j's slots are at places [gather_start_[j], gather_start_[j+1])
   std::vector<Vec3> cross_F_, cross_T_;
   BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
-  struct alignas(64) ThreadTally {  // one per thread, a cache line apart
-    MotionTally t;
+  // Force and torque of each particle in the step (step scratch). step_batched
+  // uses them only for blocks that are integrated later, by another thread.
+  std::vector<Vec3> f_, t_;
+  // One per thread, a cache line apart: the extremes of its particles'
+  // motion, and the force and torque of the block it is on when that block
+  // is to be integrated by this thread at once (step_batched). These stay in
+  // the core's cache; the whole-world f_ and t_ would go out to memory and
+  // back every step.
+  struct alignas(64) ThreadScratch {
+    MotionTally tally;
+    std::vector<Vec3> f, t;
   };
-  std::vector<ThreadTally> thread_tallies_;
+  std::vector<ThreadScratch> thread_scratch_;
   BlockQueue block_queue_;  // which thread force-computes which block
 
   std::vector<std::uint8_t> escaped_;

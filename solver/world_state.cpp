@@ -7,8 +7,6 @@ namespace tinydem {
 WorldState World::state() const {
   WorldState s;
   s.particles = p_;
-  s.particles.f.clear();
-  s.particles.t.clear();
   s.pairs = pairs_;
   s.mesh_pairs = mesh_pairs_;
   s.x_built = x_built_;
@@ -34,8 +32,8 @@ WorldState World::state() const {
 
 void World::restore(const WorldState& s) {
   p_ = s.particles;
-  p_.f.assign(p_.size(), Vec3{});
-  p_.t.assign(p_.size(), Vec3{});
+  f_.assign(p_.size(), Vec3{});
+  t_.assign(p_.size(), Vec3{});
   pairs_ = s.pairs;
   mesh_pairs_ = s.mesh_pairs;
   x_built_ = s.x_built;

@@ -28,8 +28,8 @@ void World::compute_forces() {
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   const double dt = cfg_.dt;
   const Vec3 fallback_n{0, 0, 1};
-  Vec3* const f = p_.f.data();
-  Vec3* const t = p_.t.data();
+  Vec3* const f = f_.data();
+  Vec3* const t = t_.data();
 
 #pragma omp parallel for schedule(dynamic, 1) if (parallel_step(blocks))
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -80,31 +80,48 @@ void World::compute_forces() {
 // thread that finished the last of them, while its forces are still in that
 // core's cache. Each thread takes its own run of consecutive blocks, the
 // same from step to step, so that a block's state mostly stays with one
-// core, and then helps with what is left of the others (BlockQueue).
+// core, and then helps with what is left of the others (BlockQueue). A block
+// whose other readers are all done when it starts is integrated right after
+// its forces, by the same thread: its forces are summed in that thread's
+// scratch (which stays in cache) instead of f_ and t_ (which, at 100,000
+// particles, go out to memory and back every step).
 template <class Fx>
 void World::step_batched() {
   const std::size_t n = p_.size();
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   const double dt = cfg_.dt;
-  Vec3* const f = p_.f.data();
-  Vec3* const t = p_.t.data();
   BlockReaders& readers = block_readers_;
   assert(readers.blocks() == std::size_t(std::max<std::int64_t>(blocks, 0)));
   readers.reset();
-  const std::size_t threads = reset_thread_tallies();
+  const std::size_t threads = reset_thread_scratch();
+  for (ThreadScratch& s : thread_scratch_) {
+    s.f.resize(B);
+    if constexpr (Fx::rotation) s.t.resize(B);
+  }
   const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
                             pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
-  auto integrate = [&](std::size_t b) { integrate_block_number<Fx>(b); };
 
   BlockQueue& queue = block_queue_;
   queue.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
 #pragma omp parallel if (parallel_step(blocks))
   {
     const std::size_t me = std::size_t(omp_get_thread_num());
+    ThreadScratch& scratch = thread_scratch_[me];
     std::size_t b;
     while (queue.next(me, b)) {
       const std::size_t lo = b * B, hi = std::min(n, lo + B);
+      // Only b itself left to read b: this thread integrates b when b is done.
+      const bool at_once = readers.pending(b) == 1;
+      // Both indexed by particle: the scratch's first entry is particle lo's.
+      Vec3* const f = at_once ? scratch.f.data() - lo : f_.data();
+      Vec3* const t = !Fx::rotation ? nullptr : at_once ? scratch.t.data() - lo : t_.data();
+      auto integrate = [&](std::size_t a) {
+        if (a == b)
+          integrate_block_number<Fx>(a, f, t);
+        else
+          integrate_block_number<Fx>(a, f_.data(), t_.data());  // a waited for b: its forces are in f_
+      };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
         if constexpr (Fx::rotation) t[i] = {};
@@ -161,7 +178,7 @@ void World::step_batched() {
       run_batch();
       // Mesh forces come last in each particle's sum, as in compute_forces:
       // no pair after particle i's own row adds to f[i].
-      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi);
+      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi, f, t);
       readers.finished(b, integrate);
     }
   }
@@ -242,17 +259,17 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   });
 }
 
-// The mesh forces of particles [lo, hi) through wall batches, added in the
-// order mesh_forces would add them.
+// The mesh forces of particles [lo, hi) through wall batches, added to f
+// and t in the order mesh_forces would add them.
 template <class Fx>
-void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
+void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) {
   WallBatch b;
   auto run = [&] {
     wall_forces<Fx>(b, law_pw_, cfg_.dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.i[l], k = b.k[l];
-      p_.f[i] += b.F.get(l);
-      if constexpr (Fx::rotation) p_.t[i] += b.T_i.get(l);
+      f[i] += b.F.get(l);
+      if constexpr (Fx::rotation) t[i] += b.T_i.get(l);
       if constexpr (Fx::sliding) mesh_pairs_.u_s[k] = b.u_s.get(l);
       if constexpr (Fx::rolling) mesh_pairs_.u_r[k] = b.u_r.get(l);
       if constexpr (Fx::twisting) mesh_pairs_.u_t[k] = b.u_t[l];
@@ -281,23 +298,23 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi) {
 template <class Fx>
 void World::integrate() {
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
-  reset_thread_tallies();
+  reset_thread_scratch();
 #pragma omp parallel for schedule(static) if (parallel_step(blocks))
-  for (std::int64_t b = 0; b < blocks; ++b) integrate_block_number<Fx>(std::size_t(b));
+  for (std::int64_t b = 0; b < blocks; ++b) integrate_block_number<Fx>(std::size_t(b), f_.data(), t_.data());
   finish_step(merged_thread_tallies());
 }
 
 // Block b, with the orientation setting of the run, its extremes into the
 // calling thread's tally.
 template <class Fx>
-void World::integrate_block_number(std::size_t b) {
+void World::integrate_block_number(std::size_t b, Vec3* f, Vec3* t) {
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
-  MotionTally& tally = thread_tallies_[std::size_t(omp_get_thread_num())].t;
+  MotionTally& tally = thread_scratch_[std::size_t(omp_get_thread_num())].tally;
   if (cfg_.orientation)
-    integrate_block<Fx, true>(lo, hi, tally);
+    integrate_block<Fx, true>(lo, hi, f, t, tally);
   else
-    integrate_block<Fx, false>(lo, hi, tally);
+    integrate_block<Fx, false>(lo, hi, f, t, tally);
 }
 
 // Particles [lo, hi): the reactions left in slots by earlier blocks (in slot
@@ -305,15 +322,10 @@ void World::integrate_block_number(std::size_t b) {
 // motion go into tally. The translation and the spin run over the particle
 // arrays, the rotation (with orientation) kLanes particles at a time.
 template <class Fx, bool kOrientation>
-void World::integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally) {
+void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, MotionTally& tally) {
   const double dt = cfg_.dt;
-  for (std::size_t i = lo; i < hi; ++i) {
-    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-      p_.f[i] -= cross_F_[k];
-      if constexpr (Fx::rotation) p_.t[i] += cross_T_[k];
-    }
-  }
-  const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     p_.f.data(),     p_.t.data(),
+  add_cross_reactions<Fx>(lo, hi, f, t);
+  const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     f,               t,
                        x_built_.data(), p_.R.data(), p_.inv_m.data(), p_.inv_I.data(), drag_coeff_};
   const int outside = tally.outside;
   advance_translations<Fx>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally);
@@ -328,7 +340,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally) 
         const std::size_t i = i0 + (l < m ? l : 0);  // spare lanes repeat i0, dropped
         s.w.set(l, p_.w[i]);
         s.q.set(l, p_.q[i]);
-        s.T.set(l, p_.t[i]);
+        s.T.set(l, t[i]);
         s.inv_I[l] = p_.inv_I[i];
         s.gamma_v[l] = drag_rate<Fx>(drag_coeff_, p_.R[i], p_.inv_m[i]);
       }
@@ -346,20 +358,30 @@ void World::integrate_block(std::size_t lo, std::size_t hi, MotionTally& tally) 
   }
 }
 
+template <class Fx>
+void World::add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const {
+  for (std::size_t i = lo; i < hi; ++i) {
+    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
+      f[i] -= cross_F_[k];
+      if constexpr (Fx::rotation) t[i] += cross_T_[k];
+    }
+  }
+}
+
 bool World::parallel_step(std::int64_t blocks) const {
   return blocks > 1 && p_.size() >= std::size_t(std::max(0, cfg_.parallel_min));
 }
 
-std::size_t World::reset_thread_tallies() {
+std::size_t World::reset_thread_scratch() {
   const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
-  if (thread_tallies_.size() < threads) thread_tallies_.resize(threads);
-  for (ThreadTally& tt : thread_tallies_) tt.t = MotionTally{};
+  if (thread_scratch_.size() < threads) thread_scratch_.resize(threads);
+  for (ThreadScratch& s : thread_scratch_) s.tally = MotionTally{};
   return threads;
 }
 
 MotionTally World::merged_thread_tallies() const {
   MotionTally all;
-  for (const ThreadTally& tt : thread_tallies_) all.merge(tt.t);  // extremes and a count: any order
+  for (const ThreadScratch& s : thread_scratch_) all.merge(s.tally);  // extremes and a count: any order
   return all;
 }
 
@@ -399,8 +421,24 @@ void World::step_impl() {
   ++step_count_;
 }
 
+template <unsigned E>
+void World::forces_impl() {
+  using Fx = Effects<E>;
+  compute_forces<Fx>();
+  add_cross_reactions<Fx>(0, p_.size(), f_.data(), t_.data());
+}
+
+World::Forces World::forces() const {
+  static constexpr auto table = make_table<false>(std::make_index_sequence<kAllEffects + 1>{});
+  World w = *this;
+  if (w.need_rebuild_) w.rebuild(false);  // not sorted: the particles keep their indices
+  (w.*table[w.cfg_.effects])();
+  if (!(cfg_.effects & kRotation)) w.t_.assign(w.p_.size(), Vec3{});
+  return {std::move(w.f_), std::move(w.t_)};
+}
+
 void World::step() {
-  static constexpr auto table = make_step_table(std::make_index_sequence<kAllEffects + 1>{});
+  static constexpr auto table = make_table<true>(std::make_index_sequence<kAllEffects + 1>{});
   const bool sort = rebuilds_ == 0 || step_count_ - last_sort_ >= cfg_.sort_interval;
   if (need_rebuild_ || sort) rebuild(sort);
   (this->*table[cfg_.effects])();

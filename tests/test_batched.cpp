@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <cstring>
+#include <limits>
 
 #include "solver/integrator_lanes.hpp"
 #include "world_fixtures.hpp"
@@ -17,9 +18,10 @@ using namespace tinydem::test;
 
 namespace {
 
-World box_fill(unsigned effects, bool batched, bool orientation = true) {
+World box_fill(unsigned effects, bool batched, bool orientation = true, int parallel_min = 2048) {
   WorldConfig c = test_config(test_material(0.5, 0.4), 5e-6, effects);
   c.orientation = orientation;
+  c.parallel_min = parallel_min;
   c.material.viscosity = 1e-3;
   c.gravity = {0, 0, -9.81};
   c.block_size = 32;  // many blocks, many pairs across blocks
@@ -94,5 +96,52 @@ TEST_CASE("a run without orientation tracking has the same motion bit for bit", 
     }
     CHECK(q_kept);
     CHECK(turned);  // the tracked run did turn its spheres
+  }
+}
+
+// World::forces() reports what the next step applies: each particle's
+// velocity and spin change in that step follow from it (semi-implicit
+// Euler, no drag), on one thread and on two (blocks that integrate at once
+// and blocks that wait for the other thread), and asking changes nothing.
+TEST_CASE("forces() are the forces and torques the next step applies", "[batched]") {
+  const unsigned effects = kAllEffects & ~kDrag;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const int threads : {1, 2}) {
+    INFO(threads << " threads");
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    World w = box_fill(effects, true, true, 0), twin = box_fill(effects, true, true, 0);
+    w.steps(1500);
+    twin.steps(1500);
+    const World::Forces F = w.forces();
+    const Particles before = w.particles();
+    REQUIRE(F.f.size() == before.size());
+    REQUIRE(F.t.size() == before.size());
+    w.step();
+    twin.step();
+    omp_set_num_threads(saved);
+    CHECK(same_state(w, twin));  // forces() changed nothing
+
+    // The step adds dt (F/m + g) to v and dt T/I to w, the very values
+    // computed below; v_new - v_old then differs from them by the rounding
+    // of the sum and the difference alone, a few eps of |v| + |dv|.
+    const Particles& after = w.particles();
+    std::vector<std::size_t> index_of(before.size() + 64);
+    for (std::size_t i = 0; i < after.size(); ++i) index_of.at(after.id[i]) = i;  // a sort may reorder them
+    const double dt = w.dt();
+    const Vec3 g = w.config().gravity;
+    double worst = 0, lifted = 0, torqued = 0;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const std::size_t k = index_of.at(before.id[i]);
+      const Vec3 dv = dt * (F.f[i] * before.inv_m[i] + g), dw = dt * (F.t[i] * before.inv_I[i]);
+      worst = std::max(worst, norm(after.v[k] - before.v[i] - dv) / (eps * (norm(before.v[i]) + norm(dv))));
+      worst = std::max(worst, norm(after.w[k] - before.w[i] - dw) / (eps * (norm(before.w[i]) + norm(dw)) + 1e-300));
+      lifted = std::max(lifted, norm(F.f[i]) * before.inv_m[i] / norm(g));
+      torqued = std::max(torqued, norm(F.t[i]));
+    }
+    INFO("worst error in eps of |v| + |dv|: " << worst);
+    CHECK(lifted > 1.0);  // contacts carry more than a weight somewhere
+    CHECK(torqued > 0.0);
+    CHECK(worst <= 4.0);
   }
 }

@@ -78,7 +78,7 @@ TEST_CASE("resting on a six-fold vertex of a triangle floor: normal force m g", 
   const double mg = sphere_mass(floor_material().density, kR) * kG;
   for (int k = 0; k < 2000; ++k) {
     w.step();
-    REQUIRE(w.particles().f[0].z == Approx(mg).epsilon(0.01));
+    REQUIRE(w.forces().f[0].z == Approx(mg).epsilon(0.01));
   }
   CHECK(w.energies().contacts == 1);
 }
@@ -95,7 +95,7 @@ TEST_CASE("rolling across seams and vertices: the same force and velocity as on 
     for (int k = 0; k < 100000; ++k) {  // 0.2 s: slides, then rolls, across several triangles
       tri.step();
       flat.step();
-      worst_force = std::max(worst_force, std::abs(tri.particles().f[0].z - mg) / mg);
+      worst_force = std::max(worst_force, std::abs(tri.forces().f[0].z - mg) / mg);
       worst_velocity = std::max(worst_velocity, norm(tri.particles().v[0] - flat.particles().v[0]) / norm(v0));
     }
     INFO("path y = " << y << ": largest normal force error " << worst_force << ", velocity difference "
@@ -117,7 +117,7 @@ TEST_CASE("a genuine ridge: one edge contact carries the sphere", "[ghost]") {
   const double mg = sphere_mass(floor_material().density, kR) * kG;
   for (int k = 0; k < 500; ++k) {
     w.step();
-    REQUIRE(w.particles().f[0].z == Approx(mg).epsilon(0.01));
+    REQUIRE(w.forces().f[0].z == Approx(mg).epsilon(0.01));
   }
   CHECK(w.energies().contacts == 1);
 }
@@ -138,8 +138,9 @@ TEST_CASE("a genuine corner: a sphere in a V groove touches both faces", "[ghost
   w.add_particle({0, 0, (kR - delta) / r}, kR);
   for (int k = 0; k < 500; ++k) {
     w.step();
-    REQUIRE(w.particles().f[0].z == Approx(mg).epsilon(0.01));
-    REQUIRE(std::abs(w.particles().f[0].y) < 1e-6 * mg);
+    const Vec3 F = w.forces().f[0];
+    REQUIRE(F.z == Approx(mg).epsilon(0.01));
+    REQUIRE(std::abs(F.y) < 1e-6 * mg);
   }
   CHECK(w.energies().contacts == 2);
 }
