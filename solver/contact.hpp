@@ -197,13 +197,29 @@ inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double 
   return true;
 }
 
-// R*, R_roll and m* of two particles in contact (spec section 3).
-inline void particle_pair_geometry(double R_i, double R_j, double inv_m_i, double inv_m_j, ContactGeometry& g) {
-  g.R_eff = R_i * R_j / (R_i + R_j);
-  const double arms = g.r_i + g.r_j;
-  const double R_roll = g.r_i * g.r_j / arms;
+// The whole geometry of two touching particles (spec section 3), for d =
+// x_i - x_j with dist2 = |d|^2 < (R_i + R_j)^2: what touching_geometry
+// gives, and R*, R_roll and m*. Their four reciprocals (of |d|, R_i + R_j,
+// the summed lever arms and the summed inverse masses) come from one
+// division: the divider is the slowest unit the contact law uses, and this
+// saves three of its operations per pair for a few roundings more.
+inline void particle_pair_geometry(const Vec3& d, double dist2, double R_i, double R_j, double inv_m_i,
+                                   double inv_m_j, const Vec3& fallback_n, ContactGeometry& g) {
+  const double dist = std::sqrt(dist2);
+  const double reach = R_i + R_j;
+  g.delta = reach - dist;
+  g.r_i = R_i - 0.5 * g.delta;
+  g.r_j = R_j - 0.5 * g.delta;
+  const double arms = g.r_i + g.r_j, inv_mass = inv_m_i + inv_m_j;
+  const double dist_1 = dist > 0 ? dist : 1.0, arms_1 = arms > 0 ? arms : 1.0;  // never 1/0
+  const double a = dist_1 * reach, b = arms_1 * inv_mass;
+  const double inv_ab = 1.0 / (a * b);
+  const double inv_a = b * inv_ab, inv_b = a * inv_ab;  // 1/a, 1/b
+  g.n = select(dist > 0, (reach * inv_a) * d, fallback_n);
+  g.R_eff = R_i * R_j * (dist_1 * inv_a);
+  const double R_roll = g.r_i * g.r_j * (inv_mass * inv_b);
   g.R_roll = arms > 0 ? std::max(0.0, R_roll) : 0.0;
-  g.m_eff = 1.0 / (inv_m_i + inv_m_j);
+  g.m_eff = arms_1 * inv_b;
 }
 
 }  // namespace tinydem

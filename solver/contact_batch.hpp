@@ -3,9 +3,9 @@
 // gather_lanes fills in the rest of each lane's state, contact_forces runs the
 // contact law of contact.hpp over the batch in a loop the compiler vectorises
 // (the law has no branches around its arithmetic), and the loop scatters the
-// results in pair order. Each lane does the operations of contact_geometry,
-// particle_pair_geometry and contact_force in their order, so every pair gets
-// bit for bit the force of the straightforward per-pair loop.
+// results in pair order. Each lane does the operations of
+// particle_pair_geometry and contact_force in their order, so every pair
+// gets bit for bit the force of the straightforward per-pair loop.
 #pragma once
 #include <cstdint>
 
@@ -104,8 +104,7 @@ template <class Fx, bool kStuck>
   const int count = b.count;  // a local: the stores to slip cannot change it
   for (int l = 0; l < count; ++l) {
     ContactGeometry g;
-    touching_geometry(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l], fallback_n, g);
-    particle_pair_geometry(b.R_i[l], b.R_j[l], b.inv_m_i[l], b.inv_m_j[l], g);
+    particle_pair_geometry(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l], b.inv_m_i[l], b.inv_m_j[l], fallback_n, g);
     const bool slipping = law_lane<Fx, kStuck>(b, l, g, law, dt);
     if constexpr (kStuck) slip[l] = slipping;
   }

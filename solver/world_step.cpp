@@ -46,8 +46,10 @@ void World::compute_forces() {
         const std::uint32_t j = pairs_.other[k];
         ContactGeometry g;
         ContactResult res;
-        if (contact_geometry(x_i, R_i, p_.x[j], p_.R[j], fallback_n, g)) {
-          particle_pair_geometry(R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], g);
+        const Vec3 d = x_i - p_.x[j];
+        const double reach = R_i + p_.R[j], dist2 = norm2(d);
+        if (dist2 < reach * reach) {
+          particle_pair_geometry(d, dist2, R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], fallback_n, g);
           ContactSprings springs;
           if constexpr (Fx::sliding) springs.u_s = &pairs_.u_s[k];
           if constexpr (Fx::rolling) springs.u_r = &pairs_.u_r[k];

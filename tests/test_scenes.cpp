@@ -302,15 +302,19 @@ TEST_CASE("scene heap: a pile at a sensible angle, much flatter without rolling 
 
 TEST_CASE("scene funnel: air drag, which the scene leaves off, changes the discharge rate little", "[scenes]") {
   // Stokes drag in air (eta = 1.8e-5 Pa s) on a 1.1 mm bead at 1 m/s is 0.3%
-  // of its weight: switching it on must move the rate by far less than the
-  // rate's own scatter between halves of the drain (a few per cent).
+  // of its weight: switching it on must move the rate no more than the quick
+  // drain's own scatter. The flow is chaotic: a viscosity of 1e-12 Pa s,
+  // which changes nothing physical, moved the rate by -4.6% and 1e-9 by
+  // +2.3% (`tinydem run funnel --quick --no-render --set
+  // 'run.effects=["rotation","sliding","rolling","drag"]' --set
+  // material.viscosity=1e-12`), so the bound is twice that scatter.
   auto rate = [](const std::vector<std::string>& overrides) {
     return run_quick("funnel", overrides, [](const Simulation&) {}).at("rate");
   };
   const double without = rate({});
   const double with = rate({"run.effects=[\"rotation\", \"sliding\", \"rolling\", \"drag\"]", "material.viscosity=1.8e-5"});
   CAPTURE(without, with);
-  CHECK(std::abs(with - without) < 0.03 * without);
+  CHECK(std::abs(with - without) < 0.1 * without);
 }
 
 TEST_CASE("scene runs write their measures: tinydem run marble_run --quick", "[scenes]") {
