@@ -74,11 +74,13 @@ inline double drag_rate(double drag, double R, double inv_m) {
 }
 
 // advance_translation for particles [lo, hi), a = F/m + g, with the extremes
-// of their motion in tally. Maxima, minima and counts do not depend on the
-// order they are taken in, so the reductions may be vectorised too.
-template <class Fx>
-inline void advance_translations(const MotionArrays& a, std::size_t lo, std::size_t hi, const Vec3& g, double dt,
-                                 const Box& domain, MotionTally& tally) {
+// of their motion in tally: the largest speed and the particles outside the
+// domain always, the displacements since the list build (x - x_built) only
+// with kTrack. Maxima, minima and counts do not depend on the order they are
+// taken in, so the reductions may be vectorised too.
+template <class Fx, bool kTrack>
+inline void translations(const MotionArrays& a, std::size_t lo, std::size_t hi, const Vec3& g, double dt,
+                         const Box& domain, MotionTally& tally) {
   double moved2 = tally.moved2, speed2 = tally.speed2;
   double lo_x = tally.lo.x, lo_y = tally.lo.y, lo_z = tally.lo.z, hi_x = tally.hi.x, hi_y = tally.hi.y, hi_z = tally.hi.z;
   int outside = 0;
@@ -99,11 +101,13 @@ inline void advance_translations(const MotionArrays& a, std::size_t lo, std::siz
     advance_translation<Fx>(x, v, f * inv_m[i] + g, drag_rate<Fx>(drag, R[i], inv_m[i]), dt);
     x_[i].x = x.x, x_[i].y = x.y, x_[i].z = x.z;
     v_[i].x = v.x, v_[i].y = v.y, v_[i].z = v.z;
-    const Vec3 moved{x.x - x_built[i].x, x.y - x_built[i].y, x.z - x_built[i].z};
-    moved2 = std::max(moved2, norm2(moved));
+    if constexpr (kTrack) {
+      const Vec3 moved{x.x - x_built[i].x, x.y - x_built[i].y, x.z - x_built[i].z};
+      moved2 = std::max(moved2, norm2(moved));
+      lo_x = std::min(lo_x, moved.x), lo_y = std::min(lo_y, moved.y), lo_z = std::min(lo_z, moved.z);
+      hi_x = std::max(hi_x, moved.x), hi_y = std::max(hi_y, moved.y), hi_z = std::max(hi_z, moved.z);
+    }
     speed2 = std::max(speed2, norm2(v));
-    lo_x = std::min(lo_x, moved.x), lo_y = std::min(lo_y, moved.y), lo_z = std::min(lo_z, moved.z);
-    hi_x = std::max(hi_x, moved.x), hi_y = std::max(hi_y, moved.y), hi_z = std::max(hi_z, moved.z);
     outside += !domain.contains(x);
   }
   tally.moved2 = moved2;
@@ -111,6 +115,17 @@ inline void advance_translations(const MotionArrays& a, std::size_t lo, std::siz
   tally.lo = {lo_x, lo_y, lo_z};
   tally.hi = {hi_x, hi_y, hi_z};
   tally.outside += outside;
+}
+
+// translations, with or without the displacements (World::finish_step
+// says which a step needs: without, x_built is not read at all).
+template <class Fx>
+inline void advance_translations(const MotionArrays& a, std::size_t lo, std::size_t hi, const Vec3& g, double dt,
+                                 const Box& domain, MotionTally& tally, bool track) {
+  if (track)
+    translations<Fx, true>(a, lo, hi, g, dt, domain, tally);
+  else
+    translations<Fx, false>(a, lo, hi, g, dt, domain, tally);
 }
 
 // advance_spin for particles [lo, hi): w alone, for runs that do not track q.

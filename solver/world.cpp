@@ -90,6 +90,13 @@ void World::set_group_motion(int group, const Vec3& velocity, const Vec3& angula
   MeshGroup& g = mesh_.groups.at(group);
   g.velocity = velocity;
   g.angular_velocity = angular_velocity;
+  track_ = true;  // move_mesh reads moved_, which must then be measured
+}
+
+bool World::mesh_moves() const {
+  for (const MeshGroup& g : mesh_.groups)
+    if (norm2(g.velocity) > 0 || norm2(g.angular_velocity) > 0) return true;
+  return false;
 }
 
 void World::set_group_centre(int group, const Vec3& centre) { mesh_.groups.at(group).centre = centre; }
@@ -101,9 +108,7 @@ void World::set_group_active(int group, bool active) {
 
 void World::move_mesh() {
   const double dt = cfg_.dt;
-  bool moved = false;
-  for (MeshGroup& g : mesh_.groups) moved |= norm2(g.velocity) > 0 || norm2(g.angular_velocity) > 0;
-  if (!moved) return;
+  if (!mesh_moves()) return;
   std::vector<Quat> turn(mesh_.groups.size());
   std::vector<Vec3> old_centre(mesh_.groups.size());
   for (std::size_t k = 0; k < mesh_.groups.size(); ++k) {
@@ -208,6 +213,7 @@ void World::rebuild(bool sort) {
   mesh_dirty_ = false;
 
   x_built_ = p_.x;
+  moved_exact_ = pairs_moved_exact_ = drift_ = 0;
   // Their values do not matter: each block zeroes its own before use.
   f_.resize(n);
   t_.resize((cfg_.effects & kRotation) ? n : 0);

@@ -99,6 +99,10 @@ class World {
   // Steps in which some particle moved more than half its radius: it may
   // have passed through a thin wall (spec section 8). Zero in a sound run.
   std::int64_t tunnelling_steps() const { return tunnelling_steps_; }
+  // Whether the next step measures every particle's displacement since the
+  // list build, or only bounds it from the speeds (it then reads less
+  // memory, and rebuilds at the same steps).
+  bool will_measure_displacements() const { return track_; }
   std::size_t pair_count() const { return pairs_.size(); }
   // Bytes the solver holds (vector capacities), by what they hold.
   struct Memory {
@@ -160,6 +164,12 @@ class World {
   std::size_t reset_thread_scratch();             // returns the thread count it is sized for
   MotionTally merged_thread_tallies() const;
   void finish_step(const MotionTally& tally);
+  double step_drift() const;                // no particle moved further in the last step
+  MotionTally displacement_tally() const;   // x - x_built of every particle, measured
+  bool mesh_moves() const;                  // some mesh group has a velocity or an angular velocity
+  // A displacement of at most D per particle changes min(2 max|x - x_built|,
+  // |hi - lo|) by at most 2 sqrt(3) D (each side of the box [lo, hi] by D).
+  static constexpr double kPairDrift = 3.4641016151377546 * (1 + 1e-12);
   void move_mesh();
   void update_face_normals();
   void rebuild(bool sort);
@@ -212,7 +222,13 @@ class World {
   std::size_t removed_ = 0, removed_nonfinite_ = 0;
   double max_speed_ = 0;
   double r_small_ = 0;  // no larger than the smallest radius (the fast-particle check)
-  double moved_ = 0;  // largest particle displacement since the last build
+  double moved_ = 0;  // largest particle displacement since the last build (or a bound on it, below the skin)
+  // The rebuild trigger without reading x_built every step: the last
+  // measured displacements (largest, and the pair bound of finish_step),
+  // how far any particle may have moved since (drift_), and whether the
+  // next step measures them (track_).
+  double moved_exact_ = 0, pairs_moved_exact_ = 0, drift_ = 0;
+  bool track_ = true;
   std::uint32_t next_id_ = 0;
 };
 

@@ -45,6 +45,12 @@ void World::restore(const WorldState& s) {
   binned_r_max_ = s.binned_r_max;
   max_speed_ = s.max_speed;
   moved_ = s.moved;
+  // The next step measures the displacements: a restored world rebuilds at
+  // the same steps as the original, whatever bounds the original kept.
+  moved_exact_ = s.moved;
+  pairs_moved_exact_ = 2 * s.moved;
+  drift_ = 0;
+  track_ = true;
   step_count_ = s.step_count;
   rebuilds_ = s.rebuilds;
   last_sort_ = s.last_sort;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <omp.h>
@@ -69,7 +70,10 @@ void World::compute_forces() {
           ++slot;
         }
       }
-      if constexpr (Fx::mesh) mesh_forces<Fx>(i, f[i], t[i]);
+      if constexpr (Fx::mesh) {
+        Vec3 no_torque;  // t_ is empty without rotation
+        mesh_forces<Fx>(i, f[i], Fx::rotation ? t[i] : no_torque);
+      }
     }
   }
 }
@@ -330,7 +334,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, Mo
   const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     f,               t,
                        x_built_.data(), p_.R.data(), p_.inv_m.data(), p_.inv_I.data(), drag_coeff_};
   const int outside = tally.outside;
-  advance_translations<Fx>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally);
+  advance_translations<Fx>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally, track_);
   if (tally.outside != outside)
     for (std::size_t i = lo; i < hi; ++i) escaped_[i] |= !cfg_.domain.contains(p_.x[i]);
   if constexpr (Fx::rotation && !kOrientation) advance_spins<Fx>(a, lo, hi, dt);
@@ -388,7 +392,6 @@ MotionTally World::merged_thread_tallies() const {
 }
 
 void World::finish_step(const MotionTally& tally) {
-  moved_ = std::sqrt(tally.moved2);
   max_speed_ = std::sqrt(tally.speed2);
   // Did some particle move more than half its radius? Only when the fastest
   // one could have (against the smallest radius) are the particles checked.
@@ -403,10 +406,67 @@ void World::finish_step(const MotionTally& tally) {
   // x_j - x_built_j lie in the box [lo, hi]. Particles that move together
   // (a falling column) keep their list. A static wall, though, is passed by
   // a particle's own displacement.
-  const double pairs_moved = std::min(2 * moved_, std::sqrt(norm2(tally.hi - tally.lo)));
+  auto pairs_moved_of = [](const MotionTally& t) {
+    return std::min(2 * std::sqrt(t.moved2), std::sqrt(norm2(t.hi - t.lo)));
+  };
+  const bool walls = cfg_.effects & kMesh;
+  const double limit = cfg_.skin * (1 - 1e-9);
+  if (track_) {
+    moved_exact_ = std::sqrt(tally.moved2);
+    pairs_moved_exact_ = pairs_moved_of(tally);
+    drift_ = 0;
+  } else {
+    // This step moved no particle further than dt |v|max, up to the
+    // roundings of dt v and of x + dt v (eps of the largest coordinate).
+    drift_ += step_drift();
+    // Beyond the bounds the skin may be used up: measure, as tracking would
+    // have (written so that a NaN measures too).
+    if (!(pairs_moved_exact_ + kPairDrift * drift_ <= limit && (!walls || moved_exact_ + drift_ <= limit))) {
+      const MotionTally t = displacement_tally();
+      moved_exact_ = std::sqrt(t.moved2);
+      pairs_moved_exact_ = pairs_moved_of(t);
+      drift_ = 0;
+    }
+  }
+  // With drift_ 0 these are the measured values; otherwise bounds on them
+  // below the skin, which give the measured values' answer (no rebuild).
+  moved_ = moved_exact_ + drift_;
+  const double pairs_moved = pairs_moved_exact_ + kPairDrift * drift_;
   if (pairs_moved > cfg_.skin) need_rebuild_ = true;
-  if ((cfg_.effects & kMesh) && moved_ > cfg_.skin) need_rebuild_ = true;
+  if (walls && moved_ > cfg_.skin) need_rebuild_ = true;
+  // The next step measures the displacements when eight more steps like this
+  // one could use up the skin, or when the mesh moves (move_mesh compares
+  // with moved_, which must then be measured). Either way the lists are
+  // rebuilt at the same steps; skipping saves reading x_built.
+  const double ahead = 8 * step_drift();
+  track_ = mesh_moves() || !(pairs_moved + kPairDrift * ahead <= limit && (!walls || moved_ + ahead <= limit));
   if (tally.outside) remove_escaped();
+}
+
+double World::step_drift() const {
+  const double eps = std::numeric_limits<double>::epsilon();
+  const Box& d = cfg_.domain;
+  const double extent = std::max({std::fabs(d.lo.x), std::fabs(d.lo.y), std::fabs(d.lo.z), std::fabs(d.hi.x),
+                                  std::fabs(d.hi.y), std::fabs(d.hi.z)});
+  return cfg_.dt * max_speed_ * (1 + 1e-12) + 8 * eps * extent;
+}
+
+MotionTally World::displacement_tally() const {
+  const std::int64_t n = std::int64_t(p_.size());
+  double moved2 = 0, lo_x = MotionTally::kHuge, lo_y = lo_x, lo_z = lo_x, hi_x = -lo_x, hi_y = hi_x, hi_z = hi_x;
+#pragma omp parallel for schedule(static) if (n >= std::max(2048, cfg_.parallel_min)) \
+    reduction(max : moved2, hi_x, hi_y, hi_z) reduction(min : lo_x, lo_y, lo_z)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3 moved = p_.x[i] - x_built_[i];
+    moved2 = std::max(moved2, norm2(moved));
+    lo_x = std::min(lo_x, moved.x), lo_y = std::min(lo_y, moved.y), lo_z = std::min(lo_z, moved.z);
+    hi_x = std::max(hi_x, moved.x), hi_y = std::max(hi_y, moved.y), hi_z = std::max(hi_z, moved.z);
+  }
+  MotionTally t;
+  t.moved2 = moved2;
+  t.lo = {lo_x, lo_y, lo_z};
+  t.hi = {hi_x, hi_y, hi_z};
+  return t;
 }
 
 template <unsigned E>

@@ -66,3 +66,33 @@ TEST_CASE("a neighbour list with a skin matches one rebuilt every step, bit for 
   CHECK(skinned.rebuilds() < 300);
   CHECK(same_state(skinned, every_step));
 }
+
+// The step bounds how far the particles may have moved instead of measuring
+// x - x_built when the bound leaves room in the skin (World::finish_step);
+// it must rebuild at the very steps a world that measures every step does.
+// Setting a mesh group's motion (here to the rest it already has) makes the
+// next step measure. A sphere thrown in at 100 m/s (5e-4 m a step, the skin
+// is 5e-4 m) on a step that only bounds makes the bound run out at once:
+// that step then measures after the fact.
+TEST_CASE("rebuilds come at the same steps whether displacements are bounded or measured", "[determinism]") {
+  World bounded = box_fill(0), measured = box_fill(0);
+  int bounded_steps = 0, thrown = 0;
+  for (int k = 0; k < 4000; ++k) {
+    if (!bounded.will_measure_displacements()) {
+      ++bounded_steps;
+      if (thrown == 0 && k > 1000) {
+        ++thrown;
+        for (World* w : {&bounded, &measured}) w->add_particle({0.01 * thrown, 0.0, 0.15}, 0.003, {0, 0, -100});
+        REQUIRE(!bounded.will_measure_displacements());
+      }
+    }
+    bounded.step();
+    measured.set_group_motion(0, {}, {});
+    measured.step();
+    REQUIRE(bounded.rebuilds() == measured.rebuilds());
+  }
+  CHECK(bounded.rebuilds() > 10);
+  CHECK(bounded_steps > 10);  // 43 when this test was written
+  CHECK(thrown == 1);
+  CHECK(same_state(bounded, measured));
+}
