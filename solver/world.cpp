@@ -49,9 +49,9 @@ bool World::is_free(const Vec3& x, double R) const {
   };
   std::size_t first_unbinned = 0;
   if (rebuilds_ > 0 && binned <= p_.size()) {
-    // Binned particles have moved at most moved_ (the integrator's
+    // Binned particles have moved at most moved() (the integrator's
     // max |x - x_built|) since they were binned.
-    const double reach = R + binned_r_max_ + moved_;
+    const double reach = R + binned_r_max_ + moved();
     int lo[3], hi[3];
     grid_.coords(x - Vec3{reach, reach, reach}, lo[0], lo[1], lo[2]);
     grid_.coords(x + Vec3{reach, reach, reach}, hi[0], hi[1], hi[2]);
@@ -90,7 +90,7 @@ void World::set_group_motion(int group, const Vec3& velocity, const Vec3& angula
   MeshGroup& g = mesh_.groups.at(group);
   g.velocity = velocity;
   g.angular_velocity = angular_velocity;
-  track_ = true;  // move_mesh reads moved_, which must then be measured
+  track_ = true;  // move_mesh reads moved(), which must then be measured
 }
 
 bool World::mesh_moves() const {
@@ -131,7 +131,7 @@ void World::move_mesh() {
   for (std::size_t e = 0; e < mesh_.elements.size(); ++e)
     for (int k = 0; k < vertex_count(mesh_.elements[e].shape); ++k)
       moved2 = std::max(moved2, norm2(mesh_.elements[e].v[k] - mesh_built_[e].v[k]));
-  if (std::sqrt(moved2) + moved_ > cfg_.skin) need_rebuild_ = true;
+  if (std::sqrt(moved2) + moved() > cfg_.skin) need_rebuild_ = true;
   mesh_dirty_ = true;
 }
 
@@ -217,7 +217,6 @@ void World::rebuild(bool sort) {
   // Their values do not matter: each block zeroes its own before use.
   f_.resize(n);
   t_.resize((cfg_.effects & kRotation) ? n : 0);
-  moved_ = 0;
   escaped_.assign(n, 0);
   build_blocks();
   need_rebuild_ = false;

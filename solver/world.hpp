@@ -222,13 +222,14 @@ class World {
   std::size_t removed_ = 0, removed_nonfinite_ = 0;
   double max_speed_ = 0;
   double r_small_ = 0;  // no larger than the smallest radius (the fast-particle check)
-  double moved_ = 0;  // largest particle displacement since the last build (or a bound on it, below the skin)
   // The rebuild trigger without reading x_built every step: the last
-  // measured displacements (largest, and the pair bound of finish_step),
-  // how far any particle may have moved since (drift_), and whether the
-  // next step measures them (track_).
+  // measured displacements since the build (the largest, and the pair bound
+  // of finish_step), how far any particle may have moved since (drift_),
+  // and whether the next step measures them (track_).
   double moved_exact_ = 0, pairs_moved_exact_ = 0, drift_ = 0;
   bool track_ = true;
+  // Largest particle displacement since the last build, or a bound on it.
+  double moved() const { return moved_exact_ + drift_; }
   std::uint32_t next_id_ = 0;
 };
 

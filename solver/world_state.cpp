@@ -17,7 +17,7 @@ WorldState World::state() const {
   s.skin = cfg_.skin;
   s.binned_r_max = binned_r_max_;
   s.max_speed = max_speed_;
-  s.moved = moved_;
+  s.moved = moved();
   s.step_count = step_count_;
   s.rebuilds = rebuilds_;
   s.last_sort = last_sort_;
@@ -44,7 +44,6 @@ void World::restore(const WorldState& s) {
   cfg_.skin = s.skin;
   binned_r_max_ = s.binned_r_max;
   max_speed_ = s.max_speed;
-  moved_ = s.moved;
   // The next step measures the displacements: a restored world rebuilds at
   // the same steps as the original, whatever bounds the original kept.
   moved_exact_ = s.moved;

@@ -411,6 +411,7 @@ void World::finish_step(const MotionTally& tally) {
   };
   const bool walls = cfg_.effects & kMesh;
   const double limit = cfg_.skin * (1 - 1e-9);
+  const double step = step_drift();
   if (track_) {
     moved_exact_ = std::sqrt(tally.moved2);
     pairs_moved_exact_ = pairs_moved_of(tally);
@@ -418,7 +419,7 @@ void World::finish_step(const MotionTally& tally) {
   } else {
     // This step moved no particle further than dt |v|max, up to the
     // roundings of dt v and of x + dt v (eps of the largest coordinate).
-    drift_ += step_drift();
+    drift_ += step;
     // Beyond the bounds the skin may be used up: measure, as tracking would
     // have (written so that a NaN measures too).
     if (!(pairs_moved_exact_ + kPairDrift * drift_ <= limit && (!walls || moved_exact_ + drift_ <= limit))) {
@@ -430,16 +431,15 @@ void World::finish_step(const MotionTally& tally) {
   }
   // With drift_ 0 these are the measured values; otherwise bounds on them
   // below the skin, which give the measured values' answer (no rebuild).
-  moved_ = moved_exact_ + drift_;
   const double pairs_moved = pairs_moved_exact_ + kPairDrift * drift_;
   if (pairs_moved > cfg_.skin) need_rebuild_ = true;
-  if (walls && moved_ > cfg_.skin) need_rebuild_ = true;
+  if (walls && moved() > cfg_.skin) need_rebuild_ = true;
   // The next step measures the displacements when eight more steps like this
   // one could use up the skin, or when the mesh moves (move_mesh compares
-  // with moved_, which must then be measured). Either way the lists are
+  // with moved(), which must then be measured). Either way the lists are
   // rebuilt at the same steps; skipping saves reading x_built.
-  const double ahead = 8 * step_drift();
-  track_ = mesh_moves() || !(pairs_moved + kPairDrift * ahead <= limit && (!walls || moved_ + ahead <= limit));
+  const double ahead = 8 * step;
+  track_ = mesh_moves() || !(pairs_moved + kPairDrift * ahead <= limit && (!walls || moved() + ahead <= limit));
   if (tally.outside) remove_escaped();
 }
 
@@ -454,7 +454,7 @@ double World::step_drift() const {
 MotionTally World::displacement_tally() const {
   const std::int64_t n = std::int64_t(p_.size());
   double moved2 = 0, lo_x = MotionTally::kHuge, lo_y = lo_x, lo_z = lo_x, hi_x = -lo_x, hi_y = hi_x, hi_z = hi_x;
-#pragma omp parallel for schedule(static) if (n >= std::max(2048, cfg_.parallel_min)) \
+#pragma omp parallel for schedule(static) if (n > kParallelMin) \
     reduction(max : moved2, hi_x, hi_y, hi_z) reduction(min : lo_x, lo_y, lo_z)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3 moved = p_.x[i] - x_built_[i];
