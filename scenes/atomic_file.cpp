@@ -1,11 +1,13 @@
 // Whole-file reads and atomic writes (see atomic_file.hpp).
 #include "atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdarg>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <system_error>
@@ -87,6 +89,19 @@ std::string read_file(const std::string& path) {
   } while (n == sizeof buffer);
   if (std::ferror(f.get())) throw file_error(path, "cannot read", err);
   return text;
+}
+
+void remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 == name.size()) continue;
+    const std::string digits = name.substr(at + 4);
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+  }
 }
 
 }  // namespace tinydem

@@ -16,6 +16,11 @@ namespace tinydem {
 // the temporary file and is passed on unchanged.
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& fill);
 
+// Removes from dir the temporary files of write_file_atomically ("<name>.tmp<pid>")
+// whose process no longer runs: a run killed between writing one and renaming
+// it leaves it behind, and the output directory is to hold whole files only.
+void remove_stale_temporaries(const std::string& dir);
+
 // fprintf that throws std::system_error (with errno) when the write fails;
 // write_file_atomically turns that into its own message naming the path.
 void put(std::FILE* f, const char* format, ...) __attribute__((format(printf, 2, 3)));

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "../solver/effects.hpp"
+#include "atomic_file.hpp"
 #include "cli.hpp"
 #include "frame_writer.hpp"
 #include "input_error.hpp"
@@ -171,6 +172,7 @@ int cli_run(const Args& args) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw std::runtime_error(out + ": cannot create output directory: " + ec.message());
+  remove_stale_temporaries(out);
 
   Simulation sim(scene);
   refuse_tunnelling_step(sim);

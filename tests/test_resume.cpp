@@ -4,6 +4,9 @@
 #include <chrono>
 #include <thread>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "child_process.hpp"
 
 using namespace tinydem_test;
@@ -109,4 +112,30 @@ TEST_CASE("resume refuses a missing, damaged or foreign restart file", "[resume]
   check_one_line_error(run({"run", scene, "--resume", dir}), 2, {"restart.bin", "damaged"});
   write_text(restart, bytes.substr(0, 20));
   check_one_line_error(run({"run", scene, "--resume", dir}), 2, {"restart.bin"});
+}
+
+// A run killed between writing "<file>.tmp<pid>" and renaming it leaves that
+// file behind (the SIGKILL test above met it under load); the next run into
+// the directory removes it, and only it.
+TEST_CASE("a run removes the temporary files a killed run left", "[resume]") {
+  TempDir tmp;
+  write_text(tmp.dir / "scene.toml", kScene);
+  const std::string dir = tmp.path("out");
+  const std::vector<std::string> run{"run", tmp.path("scene.toml"), "--out", dir, "--no-render",
+                                     "--set", "run.duration=0.002", "--set", "run.frames=2"};
+  REQUIRE(run_tinydem(run, tmp.dir).code == 0);
+  const pid_t gone = ::fork();  // a process id that no longer runs
+  if (gone == 0) ::_exit(0);
+  REQUIRE(gone > 0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path stale = fs::path(dir) / ("energy.csv.tmp" + std::to_string(gone));
+  const fs::path live = fs::path(dir) / ("energy.csv.tmp" + std::to_string(::getpid()));
+  const fs::path other = fs::path(dir) / "notes.tmp";
+  for (const fs::path& p : {stale, live, other}) write_text(p, "half a file");
+  std::vector<std::string> resume = run;
+  resume[2] = "--resume";
+  REQUIRE(run_tinydem(resume, tmp.dir).code == 0);
+  CHECK(!fs::exists(stale));
+  CHECK(fs::exists(live));   // its writer still runs
+  CHECK(fs::exists(other));  // not a name write_file_atomically makes
 }
