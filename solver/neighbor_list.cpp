@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "effects.hpp"
 
@@ -29,21 +30,6 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
 }
 
 namespace {
-
-// Calls visit(j) for every particle j in the 27 cells around x's cell. The
-// (up to) three cells of a row along x are consecutive, so their particles
-// are one run of items.
-template <class Visit>
-void for_neighbour_cells(const CellGrid& grid, const CellBins& bins, const Vec3& x, Visit visit) {
-  int cx, cy, cz;
-  grid.coords(x, cx, cy, cz);
-  const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, grid.nx - 1);
-  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.nz - 1); ++z)
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.ny - 1); ++y) {
-      const std::uint32_t first = bins.start[grid.index(x_lo, y, z)], last = bins.start[grid.index(x_hi, y, z) + 1];
-      for (std::uint32_t k = first; k < last; ++k) visit(bins.items[k]);
-    }
-}
 
 // Rows are built in fixed chunks, each into its own buffer, then joined in
 // chunk order: the list is the same whatever the thread count, and every
@@ -74,14 +60,59 @@ void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
 
 }  // namespace
 
+// Each pair is found once, from the particle whose cell comes first in the
+// grid's order (from the lower index when they share a cell): particle i
+// looks in its own cell and in the 13 of its 26 neighbour cells that come
+// after it, half the candidates of a look into all 27. A pair found from its
+// higher index belongs to the other particle's row, so the pairs found, (row,
+// partner), are counted into rows afterwards, chunk by chunk in order, and
+// each row is sorted: the list is the same whatever the thread count.
 void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out) {
-  build_rows(p.size(), out, [&](std::size_t i, auto&& emit) {
-    for_neighbour_cells(grid, bins, p.x[i], [&](std::uint32_t j) {
-      if (j <= i) return;
-      const double reach = p.R[i] + p.R[j] + skin;
-      if (norm2(p.x[i] - p.x[j]) < reach * reach) emit(j);
-    });
-  });
+  const std::size_t n = p.size();
+  constexpr std::size_t kChunk = 1024;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(chunks);
+#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+    auto& pairs = found[std::size_t(c)];
+    const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 x_i = p.x[i];
+      const double R_i = p.R[i];
+      const std::uint32_t me = std::uint32_t(i);
+      auto test = [&](std::uint32_t j) {
+        const double reach = R_i + p.R[j] + skin;
+        if (norm2(x_i - p.x[j]) < reach * reach) pairs.emplace_back(std::min(me, j), std::max(me, j));
+      };
+      // items [first, last): the cells x_lo..x_hi of row (y, z), consecutive in the bins
+      auto run = [&](int x_lo, int x_hi, int y, int z) {
+        const std::uint32_t first = bins.start[grid.index(x_lo, y, z)], last = bins.start[grid.index(x_hi, y, z) + 1];
+        for (std::uint32_t k = first; k < last; ++k) test(bins.items[k]);
+      };
+      int cx, cy, cz;
+      grid.coords(x_i, cx, cy, cz);
+      const std::int64_t own = grid.index(cx, cy, cz);
+      for (std::uint32_t k = bins.start[own]; k < bins.start[own + 1]; ++k)
+        if (bins.items[k] > me) test(bins.items[k]);
+      const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, grid.nx - 1);
+      const int y_lo = std::max(cy - 1, 0), y_hi = std::min(cy + 1, grid.ny - 1);
+      if (cx + 1 < grid.nx) run(cx + 1, cx + 1, cy, cz);
+      if (cy + 1 < grid.ny) run(x_lo, x_hi, cy + 1, cz);
+      if (cz + 1 < grid.nz)
+        for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
+    }
+  }
+  out.start.assign(n + 1, 0);
+  for (const auto& pairs : found)
+    for (const auto& [row, j] : pairs) ++out.start[row + 1];
+  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  out.other.resize(out.start[n]);
+  std::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1);
+  for (const auto& pairs : found)
+    for (const auto& [row, j] : pairs) out.other[fill[row]++] = j;
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i)
+    std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
 }
 
 void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out) {
