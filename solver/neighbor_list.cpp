@@ -63,53 +63,76 @@ void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
 // Each pair is found once, from the particle whose cell comes first in the
 // grid's order (from the lower index when they share a cell): particle i
 // looks in its own cell and in the 13 of its 26 neighbour cells that come
-// after it, half the candidates of a look into all 27. A pair found from its
-// higher index belongs to the other particle's row, so the pairs found, (row,
-// partner), are counted into rows afterwards, chunk by chunk in order, and
-// each row is sorted: the list is the same whatever the thread count.
+// after it, half the candidates of a look into all 27. Most pairs found by i
+// have j > i and go to i's row, in a buffer of i's chunk. The few found from
+// their higher index (i's cell first, j < i) belong to row j: they are
+// counted into their rows afterwards, chunk by chunk in order, and each row
+// is sorted. The list is the same whatever the thread count.
 void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out) {
   const std::size_t n = p.size();
   constexpr std::size_t kChunk = 1024;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(chunks);
+  struct Found {
+    std::vector<std::uint32_t> own;                                // the chunk's rows, in order
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> foreign;  // (row j, partner i), j < i
+  };
+  std::vector<Found> found(chunks);
+  std::vector<std::uint32_t> own_count(n);
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-    auto& pairs = found[std::size_t(c)];
+    Found& f = found[std::size_t(c)];
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t first = f.own.size();
       const Vec3 x_i = p.x[i];
       const double R_i = p.R[i];
       const std::uint32_t me = std::uint32_t(i);
       auto test = [&](std::uint32_t j) {
         const double reach = R_i + p.R[j] + skin;
-        if (norm2(x_i - p.x[j]) < reach * reach) pairs.emplace_back(std::min(me, j), std::max(me, j));
+        if (norm2(x_i - p.x[j]) < reach * reach) {
+          if (j > me)
+            f.own.push_back(j);
+          else
+            f.foreign.emplace_back(j, me);
+        }
       };
-      // items [first, last): the cells x_lo..x_hi of row (y, z), consecutive in the bins
+      // the cells x_lo..x_hi of row (y, z) are consecutive in the bins
       auto run = [&](int x_lo, int x_hi, int y, int z) {
-        const std::uint32_t first = bins.start[grid.index(x_lo, y, z)], last = bins.start[grid.index(x_hi, y, z) + 1];
-        for (std::uint32_t k = first; k < last; ++k) test(bins.items[k]);
+        const std::uint32_t from = bins.start[grid.index(x_lo, y, z)], to = bins.start[grid.index(x_hi, y, z) + 1];
+        for (std::uint32_t k = from; k < to; ++k) test(bins.items[k]);
       };
       int cx, cy, cz;
       grid.coords(x_i, cx, cy, cz);
-      const std::int64_t own = grid.index(cx, cy, cz);
-      for (std::uint32_t k = bins.start[own]; k < bins.start[own + 1]; ++k)
-        if (bins.items[k] > me) test(bins.items[k]);
+      const std::int64_t cell = grid.index(cx, cy, cz);
+      for (std::uint32_t k = bins.start[cell]; k < bins.start[cell + 1]; ++k)
+        if (bins.items[k] > me) test(bins.items[k]);  // i's own cell: the partners above i only
       const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, grid.nx - 1);
       const int y_lo = std::max(cy - 1, 0), y_hi = std::min(cy + 1, grid.ny - 1);
       if (cx + 1 < grid.nx) run(cx + 1, cx + 1, cy, cz);
       if (cy + 1 < grid.ny) run(x_lo, x_hi, cy + 1, cz);
       if (cz + 1 < grid.nz)
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
+      own_count[i] = std::uint32_t(f.own.size() - first);
     }
   }
+  // Row i: its own pairs, then the foreign ones (in chunk order), then sorted.
   out.start.assign(n + 1, 0);
-  for (const auto& pairs : found)
-    for (const auto& [row, j] : pairs) ++out.start[row + 1];
-  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  for (const Found& f : found)
+    for (const auto& [row, i] : f.foreign) ++out.start[row + 1];
+  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i] + own_count[i];
   out.other.resize(out.start[n]);
-  std::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1);
-  for (const auto& pairs : found)
-    for (const auto& [row, j] : pairs) out.other[fill[row]++] = j;
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+    const std::uint32_t* from = found[std::size_t(c)].own.data();
+    const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
+    for (std::size_t i = lo; i < hi; ++i) {
+      std::copy(from, from + own_count[i], out.other.begin() + out.start[i]);
+      from += own_count[i];
+      own_count[i] += out.start[i];  // now where row i's first foreign pair goes
+    }
+  }
+  for (const Found& f : found)
+    for (const auto& [row, i] : f.foreign) out.other[own_count[row]++] = i;
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t i = 0; i < std::int64_t(n); ++i)
     std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
