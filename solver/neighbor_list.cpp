@@ -15,17 +15,27 @@ void PairList::size_history(unsigned effects) {
   u_t.resize((effects & kTwisting) ? n : 0);
 }
 
-void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x) {
+std::size_t ListScratch::bytes() const {
+  std::size_t b = (cell_of.capacity() + fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
+                  sizeof(std::uint32_t);
+  for (const auto& r : rows) b += r.capacity() * sizeof(std::uint32_t);
+  for (const auto& f : foreign) b += f.capacity() * sizeof(f[0]);
+  return b;
+}
+
+void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x, ListScratch& scratch) {
   const std::size_t cells = static_cast<std::size_t>(grid.count());
   start.assign(cells + 1, 0);
   const std::int64_t n = std::int64_t(x.size());
-  std::vector<std::uint32_t> cell_of(x.size());
+  std::vector<std::uint32_t>& cell_of = scratch.cell_of;
+  cell_of.resize(x.size());
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
   for (std::size_t i = 0; i < x.size(); ++i) ++start[cell_of[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   items.resize(x.size());
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t>& fill = scratch.fill;
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < x.size(); ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
@@ -34,11 +44,21 @@ namespace {
 // Rows are built in fixed chunks, each into its own buffer, then joined in
 // chunk order: the list is the same whatever the thread count, and every
 // candidate is tested once. Each row is then sorted.
-template <class ForEachCandidate>
-void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
-  constexpr std::size_t kChunk = 1024;
+constexpr std::size_t kChunk = 1024;
+
+// scratch.rows and .foreign: one empty buffer per chunk, their storage kept.
+std::size_t clear_chunks(std::size_t n, ListScratch& scratch) {
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<std::uint32_t>> found(chunks);
+  if (scratch.rows.size() < chunks) scratch.rows.resize(chunks);
+  if (scratch.foreign.size() < chunks) scratch.foreign.resize(chunks);
+  for (std::size_t c = 0; c < chunks; ++c) scratch.rows[c].clear(), scratch.foreign[c].clear();
+  return chunks;
+}
+
+template <class ForEachCandidate>
+void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandidate candidates) {
+  const std::size_t chunks = clear_chunks(n, scratch);
+  std::vector<std::vector<std::uint32_t>>& found = scratch.rows;
   out.start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
@@ -68,22 +88,19 @@ void build_rows(std::size_t n, PairList& out, ForEachCandidate candidates) {
 // their higher index (i's cell first, j < i) belong to row j: they are
 // counted into their rows afterwards, chunk by chunk in order, and each row
 // is sorted. The list is the same whatever the thread count.
-void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out) {
+void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out,
+                     ListScratch& scratch) {
   const std::size_t n = p.size();
-  constexpr std::size_t kChunk = 1024;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  struct Found {
-    std::vector<std::uint32_t> own;                                // the chunk's rows, in order
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> foreign;  // (row j, partner i), j < i
-  };
-  std::vector<Found> found(chunks);
-  std::vector<std::uint32_t> own_count(n);
+  const std::size_t chunks = clear_chunks(n, scratch);
+  std::vector<std::uint32_t>& own_count = scratch.counts;
+  own_count.resize(n);
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-    Found& f = found[std::size_t(c)];
+    std::vector<std::uint32_t>& own = scratch.rows[std::size_t(c)];  // the chunk's rows, in order
+    auto& foreign = scratch.foreign[std::size_t(c)];                  // (row j, partner i), j < i
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t first = f.own.size();
+      const std::size_t first = own.size();
       const Vec3 x_i = p.x[i];
       const double R_i = p.R[i];
       const std::uint32_t me = std::uint32_t(i);
@@ -91,9 +108,9 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
         const double reach = R_i + p.R[j] + skin;
         if (norm2(x_i - p.x[j]) < reach * reach) {
           if (j > me)
-            f.own.push_back(j);
+            own.push_back(j);
           else
-            f.foreign.emplace_back(j, me);
+            foreign.emplace_back(j, me);
         }
       };
       // the cells x_lo..x_hi of row (y, z) are consecutive in the bins
@@ -112,18 +129,18 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       if (cy + 1 < grid.ny) run(x_lo, x_hi, cy + 1, cz);
       if (cz + 1 < grid.nz)
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
-      own_count[i] = std::uint32_t(f.own.size() - first);
+      own_count[i] = std::uint32_t(own.size() - first);
     }
   }
   // Row i: its own pairs, then the foreign ones (in chunk order), then sorted.
   out.start.assign(n + 1, 0);
-  for (const Found& f : found)
-    for (const auto& [row, i] : f.foreign) ++out.start[row + 1];
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (const auto& [row, i] : scratch.foreign[c]) ++out.start[row + 1];
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i] + own_count[i];
   out.other.resize(out.start[n]);
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-    const std::uint32_t* from = found[std::size_t(c)].own.data();
+    const std::uint32_t* from = scratch.rows[std::size_t(c)].data();
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       std::copy(from, from + own_count[i], out.other.begin() + out.start[i]);
@@ -131,8 +148,8 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       own_count[i] += out.start[i];  // now where row i's first foreign pair goes
     }
   }
-  for (const Found& f : found)
-    for (const auto& [row, i] : f.foreign) out.other[own_count[row]++] = i;
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (const auto& [row, i] : scratch.foreign[c]) out.other[own_count[row]++] = i;
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t i = 0; i < std::int64_t(n); ++i)
     std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
@@ -168,8 +185,8 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 }
 
 void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
-                     double skin, PairList& out) {
-  build_rows(p.size(), out, [&](std::size_t i, auto&& emit) {
+                     double skin, PairList& out, ListScratch& scratch) {
+  build_rows(p.size(), out, scratch, [&](std::size_t i, auto&& emit) {
     const std::int64_t c = grid.index(p.x[i]);
     for (std::uint32_t k = element_bins.start[c]; k < element_bins.start[c + 1]; ++k) {
       const std::uint32_t e = element_bins.items[k];

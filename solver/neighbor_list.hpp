@@ -3,6 +3,7 @@
 // its spring history, so history lookups never search.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -33,15 +34,30 @@ struct PairList {
   }
 };
 
+// Working storage of the list builds, kept from rebuild to rebuild: a long
+// run then allocates nothing per rebuild (fresh pages cost a kernel fault
+// each, 1 in 30 of a 100,000-sphere settling run's time without it).
+struct ListScratch {
+  std::vector<std::uint32_t> cell_of, fill, counts, index, target;
+  std::vector<std::vector<std::uint32_t>> rows;                                   // one per chunk of rows
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> foreign;  // one per chunk of rows
+  std::size_t bytes() const;
+};
+
 // Particles binned into the cells of a grid: cell c holds items [start[c], start[c+1]),
 // particle indices ascending.
 struct CellBins {
   std::vector<std::uint32_t> start, items;
-  void build(const CellGrid& grid, const std::vector<Vec3>& x);
+  void build(const CellGrid& grid, const std::vector<Vec3>& x, ListScratch& scratch);
+  void build(const CellGrid& grid, const std::vector<Vec3>& x) {
+    ListScratch s;
+    build(grid, x, s);
+  }
 };
 
 // The half list: j > i with |x_i - x_j| < R_i + R_j + skin.
-void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out);
+void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out,
+                     ListScratch& scratch);
 
 // Mesh elements registered in the cells they may touch: an element is listed
 // in every cell within reach (its radius + r_max + skin) of it.
@@ -49,7 +65,7 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 
 // Particle-element candidates: elements with dist(x_i, e) < R_i + R_e + skin.
 void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
-                     double skin, PairList& out);
+                     double skin, PairList& out, ListScratch& scratch);
 
 // The pairs of list whose springs are not all zero, with their springs (the
 // touching pairs): what carry_history needs of a list rebuilt in place.

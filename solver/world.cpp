@@ -168,7 +168,8 @@ void World::rebuild(bool sort) {
 
   // old_index[i]: particle i's row in the old lists. pending_order_ holds the
   // compaction made by remove_escaped (rows of the old lists, by new index).
-  std::vector<std::uint32_t> old_index(n);
+  std::vector<std::uint32_t>& old_index = list_scratch_.index;
+  old_index.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t o = pending_order_.empty() ? std::uint32_t(i) : pending_order_[i];
     old_index[i] = o < old_rows ? o : kNoIndex;
@@ -192,20 +193,20 @@ void World::rebuild(bool sort) {
                             grid.nz != grid_.nz || r_max != binned_r_max_;
   grid_ = grid;
   binned_r_max_ = r_max;
-  bins_.build(grid_, p_.x);
+  bins_.build(grid_, p_.x, list_scratch_);
 
   // The lists are built in place, their storage reused from build to build
   // (a long run then does not fragment the heap); the springs they carry
   // over wait in history_ meanwhile.
   compact_history(pairs_, history_);
-  build_pair_list(grid_, bins_, p_, cfg_.skin, pairs_);
+  build_pair_list(grid_, bins_, p_, cfg_.skin, pairs_, list_scratch_);
   pairs_.size_history(cfg_.effects);
   carry_history(history_, pairs_, old_index, true);
 
   if (cfg_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(grid_, mesh_, r_max, cfg_.skin, element_bins_);
     compact_history(mesh_pairs_, history_);
-    build_mesh_list(grid_, element_bins_, p_, mesh_, cfg_.skin, mesh_pairs_);
+    build_mesh_list(grid_, element_bins_, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
     mesh_pairs_.size_history(cfg_.effects);
     carry_history(history_, mesh_pairs_, old_index, false);
     mesh_built_ = mesh_.elements;
@@ -228,7 +229,9 @@ void World::build_blocks() {
   const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
   const std::size_t blocks = (n + B - 1) / B;
   cross_start_.assign(blocks + 1, 0);
-  std::vector<std::uint32_t> target, last_read(blocks);
+  std::vector<std::uint32_t>& target = list_scratch_.target;
+  std::vector<std::uint32_t> last_read(blocks);
+  target.clear();
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t hi = std::min(n, (b + 1) * B);
     std::size_t j_max = b * B;
@@ -247,10 +250,14 @@ void World::build_blocks() {
   // Slots are stored by receiving particle, in slot order for each: the
   // gather then reads them in sequence, and adds them in slot order.
   slot_place_.resize(target.size());
-  std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
+  std::vector<std::uint32_t>& fill = list_scratch_.fill;
+  fill.assign(gather_start_.begin(), gather_start_.end() - 1);
   for (std::size_t s = 0; s < target.size(); ++s) slot_place_[s] = fill[target[s]]++;
-  cross_F_.assign(target.size(), Vec3{});
-  cross_T_.assign((cfg_.effects & kRotation) ? target.size() : 0, Vec3{});
+  // resize, not assign: assign would reallocate to the exact size whenever the count grows
+  cross_F_.resize(target.size());
+  std::fill(cross_F_.begin(), cross_F_.end(), Vec3{});
+  cross_T_.resize((cfg_.effects & kRotation) ? target.size() : 0);
+  std::fill(cross_T_.begin(), cross_T_.end(), Vec3{});
 }
 
 }  // namespace tinydem

@@ -187,6 +187,7 @@ class World {
   CellBins bins_, element_bins_;
   PairList pairs_, mesh_pairs_;
   PairList history_;                         // springs of the touching pairs while a list is rebuilt
+  ListScratch list_scratch_;                 // the rest of a rebuild's working storage
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces

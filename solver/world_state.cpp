@@ -67,7 +67,7 @@ void World::restore(const WorldState& s) {
   // What the last rebuild derived from x_built and mesh_built.
   const std::size_t n_built = x_built_.size();
   grid_ = CellGrid::make(cfg_.domain, 2 * binned_r_max_ + cfg_.skin, std::max<std::int64_t>(1 << 16, 16 * n_built));
-  bins_.build(grid_, x_built_);
+  bins_.build(grid_, x_built_, list_scratch_);
   if (!mesh_built_.empty()) {
     Mesh built = mesh_;
     built.elements = mesh_built_;

@@ -30,12 +30,13 @@ Particles scatter(std::size_t n, const Box& d, double r_min, double r_max, unsig
   return p;
 }
 
-void check_against_all_pairs(const Particles& p, const Box& domain, double edge, double skin) {
+// scratch: as a World keeps it from rebuild to rebuild.
+void check_against_all_pairs(const Particles& p, const Box& domain, double edge, double skin, ListScratch& scratch) {
   const CellGrid grid = CellGrid::make(domain, edge);
   CellBins bins;
-  bins.build(grid, p.x);
+  bins.build(grid, p.x, scratch);
   PairList list;
-  build_pair_list(grid, bins, p, skin, list);
+  build_pair_list(grid, bins, p, skin, list, scratch);
   const std::size_t n = p.size();
   REQUIRE(list.rows() == n);
   std::size_t expected = 0;
@@ -57,17 +58,21 @@ void check_against_all_pairs(const Particles& p, const Box& domain, double edge,
 
 TEST_CASE("the half-stencil pair list holds every pair within reach, once, rows ascending", "[neighbours]") {
   const Box domain{{0, 0, 0}, {0.1, 0.08, 0.06}};
+  ListScratch scratch;
   SECTION("cells of the largest reach") {
     const Particles p = scatter(1500, domain, 0.002, 0.006, 1);
-    check_against_all_pairs(p, domain, 2 * 0.006 + 0.001, 0.001);
+    check_against_all_pairs(p, domain, 2 * 0.006 + 0.001, 0.001, scratch);
   }
   SECTION("thin grids: one and two cells along an axis") {
     const Box flat{{0, 0, 0}, {0.1, 0.02, 0.01}};
     const Particles p = scatter(600, flat, 0.002, 0.004, 2);
-    check_against_all_pairs(p, flat, 2 * 0.004 + 0.002, 0.002);
+    check_against_all_pairs(p, flat, 2 * 0.004 + 0.002, 0.002, scratch);
   }
   SECTION("more particles than one chunk of rows, many per cell") {
     const Particles p = scatter(3000, domain, 0.003, 0.003, 3);
-    check_against_all_pairs(p, domain, 2 * 0.003 + 0.0005, 0.0005);
+    check_against_all_pairs(p, domain, 2 * 0.003 + 0.0005, 0.0005, scratch);
+    // the same scratch again, left by a larger build: nothing of it may leak into the next
+    const Particles q = scatter(2200, domain, 0.002, 0.005, 4);
+    check_against_all_pairs(q, domain, 2 * 0.005 + 0.0005, 0.0005, scratch);
   }
 }
