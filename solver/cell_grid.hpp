@@ -5,6 +5,7 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "vec3.hpp"
 
@@ -34,5 +35,17 @@ struct CellGrid {
     return index(cx, cy, cz);
   }
 };
+
+// The order the solver keeps its particles in: the grid's cells in columns
+// of kTile x kTile cells across and the grid's whole height, column after
+// column, each column's cells layer by layer (z, then y, then x); particles
+// of one cell by index. order[k] is the particle to put at k. A run of
+// consecutive particles (a force block) is then a few layers of one column:
+// its vertical contacts and most of its lateral ones stay inside it. In
+// plain row-by-row order a block is part of one layer, and every contact
+// with the layer above goes to another block, through memory (the
+// cross-block slots of world.hpp).
+constexpr int kTile = 8;
+std::vector<std::uint32_t> tile_order(const CellGrid& grid, const std::vector<Vec3>& x);
 
 }  // namespace tinydem

@@ -178,11 +178,10 @@ void World::rebuild(bool sort) {
   if (sort && n > 0) {
     // Order by a grid of edge 2 r_max, which does not depend on the skin.
     const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, std::max<std::int64_t>(1 << 16, 8 * n));
-    CellBins by_cell;
-    by_cell.build(sort_grid, p_.x);
-    p_.permute(by_cell.items);
+    const std::vector<std::uint32_t> order = tile_order(sort_grid, p_.x);
+    p_.permute(order);
     std::vector<std::uint32_t> mapped(n);
-    for (std::size_t k = 0; k < n; ++k) mapped[k] = old_index[by_cell.items[k]];
+    for (std::size_t k = 0; k < n; ++k) mapped[k] = old_index[order[k]];
     old_index.swap(mapped);
     last_sort_ = step_count_;
   }

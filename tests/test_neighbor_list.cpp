@@ -3,9 +3,12 @@
 // within reach, each row ascending, checked here against all n(n-1)/2 pairs.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
+#include "solver/cell_grid.hpp"
 #include "solver/neighbor_list.hpp"
 
 using namespace tinydem;
@@ -74,5 +77,27 @@ TEST_CASE("the half-stencil pair list holds every pair within reach, once, rows 
     // the same scratch again, left by a larger build: nothing of it may leak into the next
     const Particles q = scatter(2200, domain, 0.002, 0.005, 4);
     check_against_all_pairs(q, domain, 2 * 0.005 + 0.0005, 0.0005, scratch);
+  }
+}
+
+TEST_CASE("tile_order puts each column of cells layer by layer, column after column", "[neighbours]") {
+  const Box domain{{0, 0, 0}, {0.2, 0.1, 0.05}};
+  const CellGrid grid = CellGrid::make(domain, 0.01);  // 20 x 10 x 5 cells: columns of 8 x 8, cut at the edges
+  const Particles p = scatter(4000, domain, 0.001, 0.001, 5);
+  const std::vector<std::uint32_t> order = tile_order(grid, p.x);
+  REQUIRE(order.size() == p.size());
+  std::vector<int> seen(p.size(), 0);
+  for (std::uint32_t i : order) seen.at(i) += 1;
+  REQUIRE(std::count(seen.begin(), seen.end(), 1) == std::ptrdiff_t(p.size()));  // a permutation
+  // The key of each particle by the rule, computed here from the cell
+  // coordinates: (column y, column x, z, y, x, index) must ascend along the order.
+  auto key = [&](std::uint32_t i) {
+    int cx, cy, cz;
+    grid.coords(p.x[i], cx, cy, cz);
+    return std::array<int, 6>{cy / kTile, cx / kTile, cz, cy % kTile, cx % kTile, int(i)};
+  };
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    INFO("position " << k);
+    REQUIRE(key(order[k - 1]) < key(order[k]));
   }
 }
