@@ -41,10 +41,7 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x, ListScrat
 
 namespace {
 
-// Rows are built in fixed chunks, each into its own buffer, then joined in
-// chunk order: the list is the same whatever the thread count, and every
-// candidate is tested once. Each row is then sorted.
-constexpr std::size_t kChunk = 1024;
+constexpr std::size_t kChunk = 1024;  // rows per chunk: the unit of work of the list builds
 
 // scratch.rows and .foreign: one empty buffer per chunk, their storage kept.
 std::size_t clear_chunks(std::size_t n, ListScratch& scratch) {
@@ -55,6 +52,9 @@ std::size_t clear_chunks(std::size_t n, ListScratch& scratch) {
   return chunks;
 }
 
+// Rows are built in fixed chunks, each into its own buffer, then joined in
+// chunk order: the list is the same whatever the thread count, and every
+// candidate is tested once. Each row is then sorted.
 template <class ForEachCandidate>
 void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandidate candidates) {
   const std::size_t chunks = clear_chunks(n, scratch);

@@ -34,9 +34,9 @@ struct PairList {
   }
 };
 
-// Working storage of the list builds, kept from rebuild to rebuild: a long
-// run then allocates nothing per rebuild (fresh pages cost a kernel fault
-// each, 1 in 30 of a 100,000-sphere settling run's time without it).
+// Working storage of a rebuild, kept from rebuild to rebuild: a long run
+// then allocates nothing per rebuild. Fresh pages cost a kernel fault each
+// (3.5% of a 100,000-sphere settling run's perf samples without it).
 struct ListScratch {
   std::vector<std::uint32_t> cell_of, fill, counts, index, target;
   std::vector<std::vector<std::uint32_t>> rows;                                   // one per chunk of rows
