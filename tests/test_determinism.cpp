@@ -1,5 +1,5 @@
-// Bitwise reproducibility: 1 and 2 threads, run to run, and a neighbour list
-// with a skin against one rebuilt every step.
+// Bitwise reproducibility: 1 and 2 threads, run to run, a neighbour list
+// with a skin against one rebuilt every step, and a pinned hash of one run.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -11,6 +11,9 @@ using namespace tinydem;
 using namespace tinydem::test;
 
 namespace {
+
+// The hash of run(2, 0, 1500) below, since the column order of session 7.
+constexpr std::uint64_t kPinnedHash = 0x52c4bd07ede97177;
 
 // A few hundred polydisperse particles falling into a box of mesh walls.
 World box_fill(double skin) {
@@ -38,6 +41,22 @@ bool same_state(const World& a, const World& b) {
          same_bits(p.id, q.id);
 }
 
+// FNV-1a over the bytes of x, v, w, q and id, in the solver's index order.
+std::uint64_t state_hash(const World& w) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  const Particles& p = w.particles();
+  mix(p.x.data(), p.x.size() * sizeof(Vec3));
+  mix(p.v.data(), p.v.size() * sizeof(Vec3));
+  mix(p.w.data(), p.w.size() * sizeof(Vec3));
+  mix(p.q.data(), p.q.size() * sizeof(Quat));
+  mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
+  return h;
+}
+
 World run(int threads, double skin, int steps) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -57,6 +76,19 @@ TEST_CASE("1 and 2 threads give bitwise identical states", "[determinism]") {
   CHECK(same_state(one, two));
   const World again = run(2, 0, 1500);
   CHECK(same_state(two, again));
+}
+
+// The other tests compare runs of one build with each other; this one pins
+// the bits of a run, so that a change that moves them (a new summation
+// order, a rounding more or less) is seen when it is made and not by the
+// next person to compare frames with stored ones. The solver's vector lanes
+// do the scalar code's operations in its order, with -ffp-contract=off, so
+// the Release, sanitizer and portable builds all give these bits.
+TEST_CASE("a pinned run keeps its bits", "[determinism][golden]") {
+  const World w = run(2, 0, 1500);
+  REQUIRE(w.particles().size() == 600);
+  INFO("if the bits moved on purpose, pin the new hash here and say why in the commit; otherwise find what moved them");
+  CHECK(state_hash(w) == kPinnedHash);
 }
 
 TEST_CASE("a neighbour list with a skin matches one rebuilt every step, bit for bit", "[determinism]") {
