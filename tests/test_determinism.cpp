@@ -82,8 +82,9 @@ TEST_CASE("1 and 2 threads give bitwise identical states", "[determinism]") {
 // the bits of a run, so that a change that moves them (a new summation
 // order, a rounding more or less) is seen when it is made and not by the
 // next person to compare frames with stored ones. The solver's vector lanes
-// do the scalar code's operations in its order, with -ffp-contract=off, so
-// the Release, sanitizer and portable builds all give these bits.
+// do the scalar code's operations in its order, with -ffp-contract=off: the
+// Release build (GCC, -march=native, AVX-512 here), the sanitizer build
+// (Clang) and an AVX2 build (-march=x86-64-v3) give these bits.
 TEST_CASE("a pinned run keeps its bits", "[determinism][golden]") {
   const World w = run(2, 0, 1500);
   REQUIRE(w.particles().size() == 600);
