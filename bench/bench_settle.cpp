@@ -70,20 +70,6 @@ double radius_of(std::size_t index, double r_min, double r_max) {
   return r_min + (r_max - r_min) * u;
 }
 
-std::uint64_t hash_state(const Particles& p, bool with_q = true) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t bytes) {
-    const unsigned char* c = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
-  };
-  mix(p.x.data(), p.x.size() * sizeof(Vec3));
-  mix(p.v.data(), p.v.size() * sizeof(Vec3));
-  mix(p.w.data(), p.w.size() * sizeof(Vec3));
-  if (with_q) mix(p.q.data(), p.q.size() * sizeof(Quat));
-  mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
-  return h;
-}
-
 void write_stl(const std::string& path, const Mesh& mesh) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) usage(("cannot write " + path).c_str());
@@ -218,7 +204,7 @@ int main(int argc, char** argv) {
               (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count(),
               rested.contacts, w.removed(), rested.kinetic + rested.rotational, usage_now.ru_maxrss * 1024L,
               std::size_t(mallinfo2().uordblks + mallinfo2().hblkhd), mem.total(), mem.particles, mem.pair_lists,
-              mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)hash_state(w.particles()),
-              (unsigned long long)hash_state(w.particles(), false));
+              mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)state_hash(w.particles()),
+              (unsigned long long)state_hash(w.particles(), false));
   return 0;
 }

@@ -49,10 +49,6 @@ struct ListScratch {
 struct CellBins {
   std::vector<std::uint32_t> start, items;
   void build(const CellGrid& grid, const std::vector<Vec3>& x, ListScratch& scratch);
-  void build(const CellGrid& grid, const std::vector<Vec3>& x) {
-    ListScratch s;
-    build(grid, x, s);
-  }
 };
 
 // The half list: j > i with |x_i - x_j| < R_i + R_j + skin.

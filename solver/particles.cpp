@@ -39,4 +39,18 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   gather(id, order);
 }
 
+std::uint64_t state_hash(const Particles& p, bool with_q) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  mix(p.x.data(), p.x.size() * sizeof(Vec3));
+  mix(p.v.data(), p.v.size() * sizeof(Vec3));
+  mix(p.w.data(), p.w.size() * sizeof(Vec3));
+  if (with_q) mix(p.q.data(), p.q.size() * sizeof(Quat));
+  mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
+  return h;
+}
+
 }  // namespace tinydem

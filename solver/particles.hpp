@@ -26,6 +26,10 @@ struct Particles {
   double inertia(std::size_t i) const { return 1.0 / inv_I[i]; }
 };
 
+// FNV-1a over the bytes of x, v, w, q (with_q) and id, in index order: a
+// fingerprint of the state's bits, for determinism checks.
+std::uint64_t state_hash(const Particles& p, bool with_q = true);
+
 // m = 4/3 pi rho R^3 and I = 2/5 m R^2.
 double sphere_mass(double density, double R);
 

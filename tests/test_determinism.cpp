@@ -41,22 +41,6 @@ bool same_state(const World& a, const World& b) {
          same_bits(p.id, q.id);
 }
 
-// FNV-1a over the bytes of x, v, w, q and id, in the solver's index order.
-std::uint64_t state_hash(const World& w) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t bytes) {
-    const unsigned char* c = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
-  };
-  const Particles& p = w.particles();
-  mix(p.x.data(), p.x.size() * sizeof(Vec3));
-  mix(p.v.data(), p.v.size() * sizeof(Vec3));
-  mix(p.w.data(), p.w.size() * sizeof(Vec3));
-  mix(p.q.data(), p.q.size() * sizeof(Quat));
-  mix(p.id.data(), p.id.size() * sizeof(std::uint32_t));
-  return h;
-}
-
 World run(int threads, double skin, int steps) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -89,7 +73,7 @@ TEST_CASE("a pinned run keeps its bits", "[determinism][golden]") {
   const World w = run(2, 0, 1500);
   REQUIRE(w.particles().size() == 600);
   INFO("if the bits moved on purpose, pin the new hash here and say why in the commit; otherwise find what moved them");
-  CHECK(state_hash(w) == kPinnedHash);
+  CHECK(state_hash(w.particles()) == kPinnedHash);
 }
 
 TEST_CASE("a neighbour list with a skin matches one rebuilt every step, bit for bit", "[determinism]") {
