@@ -243,20 +243,28 @@ void World::build_blocks() {
     last_read[b] = static_cast<std::uint32_t>(j_max / B);
   }
   block_readers_.set(std::move(last_read));
-  gather_start_.assign(n + 1, 0);
-  for (std::uint32_t j : target) ++gather_start_[j + 1];
-  for (std::size_t j = 0; j < n; ++j) gather_start_[j + 1] += gather_start_[j];
-  // Slots are stored by receiving particle, in slot order for each: the
-  // gather then reads them in sequence, and adds them in slot order.
+  // Places are grouped by receiving particle, ascending, each particle's in
+  // slot order: a block's gather then reads one run of places in sequence.
+  std::vector<std::uint32_t>& first = list_scratch_.counts;
+  first.assign(n + 1, 0);
+  for (std::uint32_t j : target) ++first[j + 1];
+  for (std::size_t j = 0; j < n; ++j) first[j + 1] += first[j];
   slot_place_.resize(target.size());
-  std::vector<std::uint32_t>& fill = list_scratch_.fill;
-  fill.assign(gather_start_.begin(), gather_start_.end() - 1);
-  for (std::size_t s = 0; s < target.size(); ++s) slot_place_[s] = fill[target[s]]++;
+  cross_owner_.resize(target.size());
+  for (std::size_t s = 0; s < target.size(); ++s) {
+    const std::uint32_t place = first[target[s]]++;
+    slot_place_[s] = place;
+    cross_owner_[place] = target[s];
+  }
   // resize, not assign: assign would reallocate to the exact size whenever the count grows
   cross_F_.resize(target.size());
   std::fill(cross_F_.begin(), cross_F_.end(), Vec3{});
   cross_T_.resize((cfg_.effects & kRotation) ? target.size() : 0);
   std::fill(cross_T_.begin(), cross_T_.end(), Vec3{});
+  mesh_rows_.clear();
+  if (mesh_pairs_.rows() == n)
+    for (std::size_t i = 0; i < n; ++i)
+      if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_rows_.push_back(std::uint32_t(i));
 }
 
 }  // namespace tinydem

@@ -149,6 +149,7 @@ class World {
   void mesh_touches(std::size_t i, Law&& law);
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
+  bool mesh_row_far(std::size_t i);  // every candidate of i well out of reach: their springs erased
   template <class Fx>
   void mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t);
   template <class Fx>
@@ -174,7 +175,7 @@ class World {
   void update_face_normals();
   void rebuild(bool sort);
   void remove_escaped();
-  void build_blocks();
+  void build_blocks();  // what the steps derive from the lists: blocks, slots, mesh rows
 
   WorldConfig cfg_;
   Mesh mesh_;
@@ -191,6 +192,7 @@ class World {
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
+  std::vector<std::uint32_t> mesh_rows_;  // the particles with mesh candidates, ascending
   bool need_rebuild_ = true, mesh_dirty_ = true;
   double binned_r_max_ = 0;
 
@@ -198,7 +200,7 @@ class World {
   // reaction in a slot, gathered per particle in slot order after the loop.
   std::vector<std::uint32_t> cross_start_;    // per block, first slot
   std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
-  std::vector<std::uint32_t> gather_start_;   // particle j's slots are at places [gather_start_[j], gather_start_[j+1])
+  std::vector<std::uint32_t> cross_owner_;    // place -> the particle that receives it (ascending)
   std::vector<Vec3> cross_F_, cross_T_;
   BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
   // Force and torque of each particle in the step (step scratch). step_batched

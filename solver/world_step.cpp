@@ -192,6 +192,27 @@ void World::step_batched() {
   finish_step(merged_thread_tallies());
 }
 
+// The distance to a face's plane bounds the distance to the face: well
+// beyond reach (the margin dwarfs round-off), mesh_touch would say no.
+// (A point or a segment has a zero normal: never far by this test.)
+inline bool plane_far(const Vec3& x_i, double R_i, const Element& el, const Vec3& face_n) {
+  return std::fabs(dot(x_i - el.v[0], face_n)) > 1.000001 * (R_i + el.radius);
+}
+
+[[gnu::always_inline]] inline bool World::mesh_row_far(std::size_t i) {
+  const Vec3 x_i = p_.x[i];
+  const double R_i = p_.R[i];
+  const std::uint32_t k0 = mesh_pairs_.start[i], k1 = mesh_pairs_.start[i + 1];
+  bool far = true;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t e = mesh_pairs_.other[k];
+    far &= plane_far(x_i, R_i, mesh_.elements[e], face_n_[e]);
+  }
+  if (far)
+    for (std::uint32_t k = k0; k < k1; ++k) mesh_pairs_.erase_history(k);
+  return far;
+}
+
 // Particle i against the mesh: every candidate's geometry first, ghost
 // touches dropped (their springs passed on to the touch that covers them when
 // that one is new), then law(touch, springs) on each of the rest, in order.
@@ -210,9 +231,7 @@ void World::mesh_touches(std::size_t i, Law&& law) {
   for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
     const std::uint32_t e = mesh_pairs_.other[k];
     const Element& el = mesh_.elements[e];
-    // The distance to a face's plane bounds the distance to the face: well
-    // beyond reach (the margin dwarfs round-off), mesh_touch would say no.
-    const bool far = std::fabs(dot(x_i - el.v[0], face_n_[e])) > 1.000001 * (R_i + el.radius);
+    const bool far = plane_far(x_i, R_i, el, face_n_[e]);
     MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
     if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, el, t)) {
       mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
@@ -282,8 +301,12 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t
     }
     b.count = 0;
   };
-  for (std::size_t i = lo; i < hi; ++i) {
-    if (mesh_pairs_.start[i] == mesh_pairs_.start[i + 1]) continue;
+  const auto begin = mesh_rows_.begin();
+  const auto first = std::lower_bound(begin, mesh_rows_.end(), lo);
+  const auto last = std::lower_bound(first, mesh_rows_.end(), hi);
+  for (auto row = first; row != last; ++row) {
+    const std::size_t i = *row;
+    if (mesh_row_far(i)) continue;  // most rows near a wall, in a bed: no call, no touch slots
     mesh_touches<Fx>(i, [&](const MeshTouch& t) {
       const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
       const int l = b.count++;
@@ -366,11 +389,13 @@ void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, Mo
 
 template <class Fx>
 void World::add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const {
-  for (std::size_t i = lo; i < hi; ++i) {
-    for (std::uint32_t k = gather_start_[i]; k < gather_start_[i + 1]; ++k) {
-      f[i] -= cross_F_[k];
-      if constexpr (Fx::rotation) t[i] += cross_T_[k];
-    }
+  const auto begin = cross_owner_.begin();
+  const std::size_t first = std::size_t(std::lower_bound(begin, cross_owner_.end(), lo) - begin);
+  const std::size_t last = std::size_t(std::lower_bound(begin + first, cross_owner_.end(), hi) - begin);
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = cross_owner_[k];
+    f[i] -= cross_F_[k];
+    if constexpr (Fx::rotation) t[i] += cross_T_[k];
   }
 }
 
