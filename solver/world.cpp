@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "effects.hpp"
+#include "mesh_contact.hpp"
 #include "timestep.hpp"
 
 namespace tinydem {
@@ -219,6 +220,7 @@ void World::rebuild(bool sort) {
   t_.resize((cfg_.effects & kRotation) ? n : 0);
   escaped_.assign(n, 0);
   build_blocks();
+  if (cfg_.effects & kMesh) mesh_row_gaps();
   need_rebuild_ = false;
   ++rebuilds_;
 }
@@ -262,9 +264,35 @@ void World::build_blocks() {
   cross_T_.resize((cfg_.effects & kRotation) ? target.size() : 0);
   std::fill(cross_T_.begin(), cross_T_.end(), Vec3{});
   mesh_rows_.clear();
+  mesh_row_gap_.clear();
   if (mesh_pairs_.rows() == n)
     for (std::size_t i = 0; i < n; ++i)
-      if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) mesh_rows_.push_back(std::uint32_t(i));
+      if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) {
+        mesh_rows_.push_back(std::uint32_t(i));
+        mesh_row_gap_.push_back(-kInf);  // until mesh_row_gaps(): never skipped
+      }
+}
+
+// For each row of mesh candidates, how far its particle may move before any
+// candidate can come within reach: the least margin of plane_far at the
+// positions of the build (-inf where some candidate has no face plane, a
+// point or a segment). The springs of candidates beyond reach now are
+// erased here, as the coming step would erase them: a row that step_batched
+// then skips (its gap larger than moved()) has only empty springs, and its
+// forces are zero, as they would be if it were visited.
+void World::mesh_row_gaps() {
+  for (std::size_t r = 0; r < mesh_rows_.size(); ++r) {
+    const std::size_t i = mesh_rows_[r];
+    double gap = kInf;
+    for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
+      const std::uint32_t e = mesh_pairs_.other[k];
+      const Element& el = mesh_.elements[e];
+      if (plane_far(x_built_[i], p_.R[i], el, face_n_[e])) mesh_pairs_.erase_history(k);
+      const double margin = std::fabs(dot(x_built_[i] - el.v[0], face_n_[e])) - 1.000001 * (p_.R[i] + el.radius);
+      gap = std::min(gap, norm2(face_n_[e]) > 0 ? margin : -kInf);
+    }
+    mesh_row_gap_[r] = gap;
+  }
 }
 
 }  // namespace tinydem

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -103,6 +104,9 @@ class World {
   // list build, or only bounds it from the speeds (it then reads less
   // memory, and rebuilds at the same steps).
   bool will_measure_displacements() const { return track_; }
+  // Particles with mesh candidates that the next step passes over: none of
+  // their candidates can be within reach yet (step_batched).
+  std::size_t mesh_rows_out_of_reach() const;
   std::size_t pair_count() const { return pairs_.size(); }
   // Bytes the solver holds (vector capacities), by what they hold.
   struct Memory {
@@ -176,6 +180,8 @@ class World {
   void rebuild(bool sort);
   void remove_escaped();
   void build_blocks();  // what the steps derive from the lists: blocks, slots, mesh rows
+  void mesh_row_gaps();  // mesh_row_gap_, at a rebuild
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   WorldConfig cfg_;
   Mesh mesh_;
@@ -193,6 +199,7 @@ class World {
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
   std::vector<std::uint32_t> mesh_rows_;  // the particles with mesh candidates, ascending
+  std::vector<double> mesh_row_gap_;      // per mesh row: how far its particle may move, beyond reach of all
   bool need_rebuild_ = true, mesh_dirty_ = true;
   double binned_r_max_ = 0;
 
@@ -233,6 +240,10 @@ class World {
   bool track_ = true;
   // Largest particle displacement since the last build, or a bound on it.
   double moved() const { return moved_exact_ + drift_; }
+  // How far any particle may have moved relative to the mesh since the build:
+  // infinite once the mesh has moved (its faces are no longer where the
+  // rows' gaps were measured).
+  double mesh_moved_bound() const { return mesh_dirty_ ? kInf : moved(); }
   std::uint32_t next_id_ = 0;
 };
 

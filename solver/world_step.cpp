@@ -192,13 +192,6 @@ void World::step_batched() {
   finish_step(merged_thread_tallies());
 }
 
-// The distance to a face's plane bounds the distance to the face: well
-// beyond reach (the margin dwarfs round-off), mesh_touch would say no.
-// (A point or a segment has a zero normal: never far by this test.)
-inline bool plane_far(const Vec3& x_i, double R_i, const Element& el, const Vec3& face_n) {
-  return std::fabs(dot(x_i - el.v[0], face_n)) > 1.000001 * (R_i + el.radius);
-}
-
 [[gnu::always_inline]] inline bool World::mesh_row_far(std::size_t i) {
   const Vec3 x_i = p_.x[i];
   const double R_i = p_.R[i];
@@ -302,11 +295,16 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t
     b.count = 0;
   };
   const auto begin = mesh_rows_.begin();
-  const auto first = std::lower_bound(begin, mesh_rows_.end(), lo);
-  const auto last = std::lower_bound(first, mesh_rows_.end(), hi);
-  for (auto row = first; row != last; ++row) {
-    const std::size_t i = *row;
-    if (mesh_row_far(i)) continue;  // most rows near a wall, in a bed: no call, no touch slots
+  const std::size_t first = std::size_t(std::lower_bound(begin, mesh_rows_.end(), lo) - begin);
+  const std::size_t last = std::size_t(std::lower_bound(begin + first, mesh_rows_.end(), hi) - begin);
+  // Rows whose particle has not moved far enough since the build to reach
+  // any candidate have nothing to do (mesh_row_gaps); none while the mesh
+  // moves (its faces are then no longer where the gaps were measured).
+  const double moved_since_build = mesh_moved_bound();
+  for (std::size_t r = first; r < last; ++r) {
+    if (mesh_row_gap_[r] > moved_since_build) continue;
+    const std::size_t i = mesh_rows_[r];
+    if (mesh_row_far(i)) continue;  // no call, no touch slots
     mesh_touches<Fx>(i, [&](const MeshTouch& t) {
       const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
       const int l = b.count++;
@@ -397,6 +395,11 @@ void World::add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t
     f[i] -= cross_F_[k];
     if constexpr (Fx::rotation) t[i] += cross_T_[k];
   }
+}
+
+std::size_t World::mesh_rows_out_of_reach() const {
+  const double bound = mesh_moved_bound();
+  return std::size_t(std::count_if(mesh_row_gap_.begin(), mesh_row_gap_.end(), [&](double g) { return g > bound; }));
 }
 
 bool World::parallel_step(std::int64_t blocks) const {

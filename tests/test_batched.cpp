@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -69,6 +70,48 @@ TEST_CASE("batched kernels match the straightforward loops bit for bit", "[batch
     CHECK(e.contacts > 10);
     CHECK(plain.rebuilds() > 2);
   }
+}
+
+// Against a static mesh the batched step passes over the particles that
+// cannot yet reach any of their mesh candidates (World::mesh_row_gaps); the
+// plain loop visits every one. With a wide skin many particles are listed
+// against walls they are still far from, and spheres thrown at the walls
+// cross that distance between two builds: the states must still agree bit
+// for bit, with walls touched and rows passed over along the way.
+TEST_CASE("passing over particles out of the mesh's reach changes no bit", "[batched][determinism]") {
+  auto make = [](bool batched) {
+    WorldConfig c = test_config(test_material(0.5, 0.4), 5e-6, kAllEffects & ~kDrag);
+    c.gravity = {0, 0, -9.81};
+    c.block_size = 32;
+    c.batched = batched;
+    c.skin = 0.006;  // beyond the largest radius: rows against walls 6 mm away
+    c.domain = {{-0.1, -0.1, -0.01}, {0.1, 0.1, 0.3}};
+    World w(c, open_box({-0.03, -0.03, 0}, {0.03, 0.03, 0.2}));
+    add_random_particles(w, 150, {{-0.03, -0.03, 0.0}, {0.03, 0.03, 0.05}}, 0.002, 0.004, 3.0);
+    return w;
+  };
+  auto wall_touched = [](const World& w) {  // some sphere overlaps a wall of the box
+    const Particles& p = w.particles();
+    bool touched = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3& x = p.x[i];
+      touched |= std::min({x.x + 0.03, 0.03 - x.x, x.y + 0.03, 0.03 - x.y, x.z}) < p.R[i];
+    }
+    return touched;
+  };
+  World plain = make(false), batched = make(true);
+  std::size_t passed_over = 0, touching_steps = 0;
+  for (int k = 0; k < 3000; ++k) {
+    passed_over += batched.mesh_rows_out_of_reach();
+    plain.step();
+    batched.step();
+    if (k % 100 == 99) REQUIRE(same_state(plain, batched));
+    touching_steps += wall_touched(batched);
+  }
+  CHECK(same_state(plain, batched));
+  CHECK(passed_over > 3000);  // on average more than one particle a step
+  CHECK(touching_steps > 2000);
+  CHECK(batched.rebuilds() > 5);
 }
 
 // Orientation feeds back into nothing: a run that does not track it moves
