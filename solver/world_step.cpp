@@ -108,6 +108,14 @@ void World::step_batched() {
   const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
                             pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
 
+  // The pair loop's arrays as plain pointers: through the vectors, their
+  // data pointers would be reloaded after every store.
+  const Vec3* const x = p_.x.data();
+  const double* const R = p_.R.data();
+  const std::uint32_t* const start = pairs_.start.data();
+  const std::uint32_t* const other = pairs_.other.data();
+  const std::uint32_t* const slot_place = slot_place_.data();
+
   BlockQueue& queue = block_queue_;
   queue.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
 #pragma omp parallel if (parallel_step(blocks))
@@ -156,13 +164,13 @@ void World::step_batched() {
       };
       std::uint32_t slot = cross_start_[b];
       for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 x_i = p_.x[i];
-        const double R_i = p_.R[i];
-        for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-          const std::uint32_t j = pairs_.other[k];
-          const std::uint32_t s = j < hi ? kNoIndex : slot_place_[slot++];
-          const Vec3 d = x_i - p_.x[j];
-          const double reach = R_i + p_.R[j], dist2 = norm2(d);
+        const Vec3 x_i = x[i];
+        const double R_i = R[i];
+        for (std::uint32_t k = start[i], end = start[i + 1]; k < end; ++k) {
+          const std::uint32_t j = other[k];
+          const std::uint32_t s = j < hi ? kNoIndex : slot_place[slot++];
+          const Vec3 d = x_i - x[j];
+          const double reach = R_i + R[j], dist2 = norm2(d);
           if (dist2 >= reach * reach) {  // within the skin, not touching
             pairs_.erase_history(k);
             if (s != kNoIndex) {
