@@ -27,12 +27,16 @@ struct MeshTouch {
   int covered_by = -1;  // a ghost: the touch that stands for it
 };
 
-// The distance to a face's plane bounds the distance to the face: well
-// beyond reach (the margin dwarfs round-off), mesh_touch would say no.
-// face_n: the face's unit normal (zero for points and segments, which are
-// then never far by this test).
+// The distance to a face's plane bounds the distance to the face: by how
+// much the sphere (x, R) is beyond reach of that plane, with a margin that
+// dwarfs round-off. Where it is positive, mesh_touch would say no. face_n:
+// the face's unit normal (zero for points and segments, which are then never
+// far by this test).
+inline double plane_margin(const Vec3& x, double R, const Element& e, const Vec3& face_n) {
+  return std::fabs(dot(x - e.v[0], face_n)) - 1.000001 * (R + e.radius);
+}
 inline bool plane_far(const Vec3& x, double R, const Element& e, const Vec3& face_n) {
-  return std::fabs(dot(x - e.v[0], face_n)) > 1.000001 * (R + e.radius);
+  return plane_margin(x, R, e, face_n) > 0;
 }
 
 // Geometry of particle (x, R) against element e; false when they do not touch.

@@ -287,8 +287,8 @@ void World::mesh_row_gaps() {
     for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
       const std::uint32_t e = mesh_pairs_.other[k];
       const Element& el = mesh_.elements[e];
-      if (plane_far(x_built_[i], p_.R[i], el, face_n_[e])) mesh_pairs_.erase_history(k);
-      const double margin = std::fabs(dot(x_built_[i] - el.v[0], face_n_[e])) - 1.000001 * (p_.R[i] + el.radius);
+      const double margin = plane_margin(x_built_[i], p_.R[i], el, face_n_[e]);
+      if (margin > 0) mesh_pairs_.erase_history(k);  // what plane_far says
       gap = std::min(gap, norm2(face_n_[e]) > 0 ? margin : -kInf);
     }
     mesh_row_gap_[r] = gap;

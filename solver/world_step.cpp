@@ -22,6 +22,18 @@
 
 namespace tinydem {
 
+namespace {
+
+// The entries [first, last) of an ascending index list that lie in [lo, hi).
+std::pair<std::size_t, std::size_t> run_within(const std::vector<std::uint32_t>& sorted, std::size_t lo,
+                                               std::size_t hi) {
+  const auto begin = sorted.begin();
+  const auto first = std::lower_bound(begin, sorted.end(), lo);
+  return {std::size_t(first - begin), std::size_t(std::lower_bound(first, sorted.end(), hi) - begin)};
+}
+
+}  // namespace
+
 template <class Fx>
 void World::compute_forces() {
   const std::size_t n = p_.size();
@@ -302,9 +314,7 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t
     }
     b.count = 0;
   };
-  const auto begin = mesh_rows_.begin();
-  const std::size_t first = std::size_t(std::lower_bound(begin, mesh_rows_.end(), lo) - begin);
-  const std::size_t last = std::size_t(std::lower_bound(begin + first, mesh_rows_.end(), hi) - begin);
+  const auto [first, last] = run_within(mesh_rows_, lo, hi);
   // Rows whose particle has not moved far enough since the build to reach
   // any candidate have nothing to do (mesh_row_gaps); none while the mesh
   // moves (its faces are then no longer where the gaps were measured).
@@ -395,9 +405,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, Mo
 
 template <class Fx>
 void World::add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const {
-  const auto begin = cross_owner_.begin();
-  const std::size_t first = std::size_t(std::lower_bound(begin, cross_owner_.end(), lo) - begin);
-  const std::size_t last = std::size_t(std::lower_bound(begin + first, cross_owner_.end(), hi) - begin);
+  const auto [first, last] = run_within(cross_owner_, lo, hi);
   for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = cross_owner_[k];
     f[i] -= cross_F_[k];
