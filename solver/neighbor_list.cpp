@@ -62,7 +62,8 @@ void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandi
   out.start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-    std::vector<std::uint32_t>& buffer = found[c];
+    std::vector<std::uint32_t> buffer;  // on this thread's stack: see build_pair_list
+    buffer.swap(found[c]);
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = buffer.size();
@@ -70,6 +71,7 @@ void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandi
       std::sort(buffer.begin() + first, buffer.end());
       out.start[i + 1] = static_cast<std::uint32_t>(buffer.size() - first);
     }
+    buffer.swap(found[c]);
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.other.resize(out.start[n]);
@@ -96,8 +98,15 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
   own_count.resize(n);
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
-    std::vector<std::uint32_t>& own = scratch.rows[std::size_t(c)];  // the chunk's rows, in order
-    auto& foreign = scratch.foreign[std::size_t(c)];                  // (row j, partner i), j < i
+    // The chunk's rows in order, and its (row j, partner i) with j < i. They
+    // are filled through vectors on this thread's stack, their storage
+    // borrowed from the scratch: the scratch's vectors lie side by side, and
+    // pushing through them made the threads write the same cache lines
+    // (with two threads this build took as long as with one).
+    std::vector<std::uint32_t> own;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> foreign;
+    own.swap(scratch.rows[std::size_t(c)]);
+    foreign.swap(scratch.foreign[std::size_t(c)]);
     const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = own.size();
@@ -131,6 +140,8 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
       own_count[i] = std::uint32_t(own.size() - first);
     }
+    own.swap(scratch.rows[std::size_t(c)]);
+    foreign.swap(scratch.foreign[std::size_t(c)]);
   }
   // Row i: its own pairs, then the foreign ones (in chunk order), then sorted.
   out.start.assign(n + 1, 0);
