@@ -6,6 +6,11 @@
 // another process on its core, or by heavier blocks) does not hold up the
 // step (as with a dynamic one). Which thread runs which block changes no
 // result of the solver.
+//
+// A thread that steals moves the stolen blocks' state to its core, and next
+// loop back again. rebalance() makes the runs follow what each thread got
+// through in the last loop, so a lasting imbalance (a heavier part of the
+// domain, a worker that wakes up late) stops costing steals.
 #pragma once
 #include <atomic>
 #include <cstddef>
@@ -30,24 +35,51 @@ class BlockQueue {
       capacity_ = runs;
     }
     count_ = runs;
-    for (std::size_t t = 0; t < runs; ++t)
-      runs_[t].ends.store(pack(std::uint32_t(blocks * t / runs), std::uint32_t(blocks * (t + 1) / runs)));
+    blocks_ = blocks;
+    for (std::size_t t = 0; t < runs; ++t) set_run(t, blocks * t / runs, blocks * (t + 1) / runs);
+  }
+
+  // As reset, but after a loop over the same blocks and runs each run's
+  // length moves halfway to the number of blocks its thread took in that
+  // loop (halfway: a thread slowed down once does not lose half its run).
+  void rebalance(std::size_t blocks, std::size_t runs) {
+    if (runs == 0) runs = 1;
+    std::size_t taken = 0;
+    for (std::size_t t = 0; t < count_; ++t) taken += runs_[t].taken;
+    if (blocks != blocks_ || runs != count_ || taken != blocks) return reset(blocks, runs);
+    std::size_t sum = 0, first = 0;  // sum: of the runs' lengths and takes so far, 2 blocks in all
+    for (std::size_t t = 0; t < runs; ++t) {
+      sum += length(runs_[t]) + runs_[t].taken;
+      const std::size_t last = t + 1 == runs ? blocks : sum / 2;
+      set_run(t, first, last);
+      first = last;
+    }
   }
 
   // The next block for thread t: from the front of its own run, else from
   // the back of another's. False when every block has been handed out.
   bool next(std::size_t t, std::size_t& block) {
-    if (t < count_ && take(runs_[t], true, block)) return true;
-    for (std::size_t k = 1; k <= count_; ++k)
-      if (take(runs_[(t + k) % count_], false, block)) return true;
-    return false;
+    const bool counted = t < count_;
+    bool got = counted && take(runs_[t], true, block);
+    for (std::size_t k = 1; !got && k <= count_; ++k) got = take(runs_[(t + k) % count_], false, block);
+    if (got && counted) ++runs_[t].taken;
+    return got;
   }
 
  private:
   struct alignas(64) Run {
     std::atomic<std::uint64_t> ends{0};  // first block not taken (low half), one past the last (high half)
+    std::uint32_t first = 0, last = 0;   // the run as set
+    std::size_t taken = 0;               // blocks its thread took since, its own and others'
   };
   static std::uint64_t pack(std::uint32_t front, std::uint32_t back) { return std::uint64_t(back) << 32 | front; }
+  static std::size_t length(const Run& run) { return run.last - run.first; }
+
+  void set_run(std::size_t t, std::size_t first, std::size_t last) {
+    Run& run = runs_[t];
+    run.first = std::uint32_t(first), run.last = std::uint32_t(last), run.taken = 0;
+    run.ends.store(pack(run.first, run.last));
+  }
 
   static bool take(Run& run, bool front, std::size_t& block) {
     std::uint64_t ends = run.ends.load();
@@ -63,7 +95,7 @@ class BlockQueue {
   }
 
   std::unique_ptr<Run[]> runs_;
-  std::size_t capacity_ = 0, count_ = 0;
+  std::size_t capacity_ = 0, count_ = 0, blocks_ = 0;
 };
 
 }  // namespace tinydem

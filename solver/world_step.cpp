@@ -129,7 +129,7 @@ void World::step_batched() {
   const std::uint32_t* const slot_place = slot_place_.data();
 
   BlockQueue& queue = block_queue_;
-  queue.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
+  queue.rebalance(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
 #pragma omp parallel if (parallel_step(blocks))
   {
     const std::size_t me = std::size_t(omp_get_thread_num());

@@ -135,12 +135,71 @@ TEST_CASE("block queue: one thread takes its own run in order, then the others' 
   REQUIRE(got == std::vector<std::size_t>{5, 6, 7, 8, 9, 4, 3, 2, 1, 0});
 }
 
+TEST_CASE("block queue: rebalanced runs follow what each thread took in the last loop", "[queue]") {
+  BlockQueue queue;
+  std::size_t b;
+  auto drain = [&](std::size_t t) {
+    std::vector<std::size_t> got;
+    while (queue.next(t, b)) got.push_back(b);
+    return got;
+  };
+  queue.reset(10, 2);  // runs [0, 5) and [5, 10)
+  REQUIRE(queue.next(1, b));
+  REQUIRE(b == 5);
+  REQUIRE(queue.next(1, b));
+  REQUIRE(b == 6);
+  REQUIRE(drain(0) == std::vector<std::size_t>{0, 1, 2, 3, 4, 9, 8, 7});  // took 8 of 10
+  // Thread 0's run moves halfway from 5 to 8 blocks: (5 + 8) / 2 = 6.
+  queue.rebalance(10, 2);
+  REQUIRE(drain(0) == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 9, 8, 7, 6});
+  // Now it took all 10: (6 + 10) / 2 = 8.
+  queue.rebalance(10, 2);
+  REQUIRE(drain(1) == std::vector<std::size_t>{8, 9, 7, 6, 5, 4, 3, 2, 1, 0});
+  // Thread 1 took all 10: thread 0's run is (8 + 0) / 2 = 4 long.
+  queue.rebalance(10, 2);
+  REQUIRE(drain(1) == std::vector<std::size_t>{4, 5, 6, 7, 8, 9, 3, 2, 1, 0});
+
+  // Other blocks or runs, or a loop not run to its end: equal runs again.
+  queue.rebalance(12, 2);
+  REQUIRE(drain(1) == std::vector<std::size_t>{6, 7, 8, 9, 10, 11, 5, 4, 3, 2, 1, 0});
+  queue.rebalance(12, 3);
+  REQUIRE(drain(2) == std::vector<std::size_t>{8, 9, 10, 11, 3, 2, 1, 0, 7, 6, 5, 4});
+  queue.rebalance(12, 3);
+  REQUIRE(queue.next(0, b));
+  queue.rebalance(12, 3);  // 1 of 12 taken
+  REQUIRE(drain(1) == std::vector<std::size_t>{4, 5, 6, 7, 11, 10, 9, 8, 3, 2, 1, 0});
+}
+
+TEST_CASE("block queue: a lasting imbalance stops costing steals", "[queue]") {
+  // Thread 1 gets through one block for every three of thread 0's, taking
+  // turns as in a parallel loop: after a few loops each keeps to its run.
+  BlockQueue queue;
+  queue.reset(400, 2);
+  std::size_t steals = 0;
+  for (int loop = 0; loop < 12; ++loop) {
+    queue.rebalance(400, 2);
+    std::vector<std::size_t> mine[2];
+    std::size_t b;
+    bool more = true;
+    for (int turn = 0; more; ++turn) {
+      const std::size_t t = turn % 4 == 3 ? 1 : 0;
+      more = queue.next(t, b);
+      if (more) mine[t].push_back(b);
+    }
+    // Without steals thread 0 took [0, m) and thread 1 the rest.
+    const std::size_t m = mine[0].size();
+    steals = std::size_t(std::count_if(mine[0].begin(), mine[0].end(), [&](std::size_t x) { return x >= m; }));
+    if (loop == 0) REQUIRE(steals >= 90);  // equal runs: thread 0 took a hundred of thread 1's blocks
+  }
+  REQUIRE(steals <= 1);
+}
+
 TEST_CASE("block queue: threads taking blocks at once get each block once", "[queue]") {
   BlockQueue queue;  // one queue over loops of more and fewer blocks, as World keeps it
   for (const std::size_t blocks : {0, 1, 3, 2000, 40, 2000, 700}) {
     for (int threads : {1, 2, 3, 8}) {
       for (std::size_t runs : {std::size_t(threads), std::size_t(threads) + 2}) {  // more runs than threads: some never come
-        queue.reset(blocks, runs);
+        queue.rebalance(blocks, runs);  // after the last loop's shares, or equal
         std::vector<std::atomic<int>> taken(blocks);
 #pragma omp parallel num_threads(threads)
         {
