@@ -213,12 +213,17 @@ void World::rebuild(bool sort) {
   }
   mesh_dirty_ = false;
 
-  x_built_ = p_.x;
+  // In parallel, each thread writing about the half it will step: written
+  // by one thread, the other's half would sit in that thread's cache, to be
+  // fetched from there at the next step.
+  x_built_.resize(n);
+  escaped_.resize(n);
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t i = 0; i < std::int64_t(n); ++i) x_built_[i] = p_.x[i], escaped_[i] = 0;
   moved_exact_ = pairs_moved_exact_ = drift_ = 0;
   // Their values do not matter: each block zeroes its own before use.
   f_.resize(n);
   t_.resize((cfg_.effects & kRotation) ? n : 0);
-  escaped_.assign(n, 0);
   build_blocks();
   if (cfg_.effects & kMesh) mesh_row_gaps();
   need_rebuild_ = false;
@@ -258,11 +263,12 @@ void World::build_blocks() {
     slot_place_[s] = place;
     cross_owner_[place] = target[s];
   }
-  // resize, not assign: assign would reallocate to the exact size whenever the count grows
+  // resize, not assign: assign would reallocate to the exact size whenever
+  // the count grows. Not zeroed: every step writes every slot before its
+  // reactions are read (zeroed here by one thread, the other's places would
+  // be fetched from that thread's cache at the next step).
   cross_F_.resize(target.size());
-  std::fill(cross_F_.begin(), cross_F_.end(), Vec3{});
   cross_T_.resize((cfg_.effects & kRotation) ? target.size() : 0);
-  std::fill(cross_T_.begin(), cross_T_.end(), Vec3{});
   mesh_rows_.clear();
   mesh_row_gap_.clear();
   if (mesh_pairs_.rows() == n)
