@@ -35,7 +35,6 @@ class BlockQueue {
       capacity_ = runs;
     }
     count_ = runs;
-    blocks_ = blocks;
     for (std::size_t t = 0; t < runs; ++t) set_run(t, blocks * t / runs, blocks * (t + 1) / runs);
   }
 
@@ -46,7 +45,7 @@ class BlockQueue {
     if (runs == 0) runs = 1;
     std::size_t taken = 0;
     for (std::size_t t = 0; t < count_; ++t) taken += runs_[t].taken;
-    if (blocks != blocks_ || runs != count_ || taken != blocks) return reset(blocks, runs);
+    if (runs != count_ || blocks != runs_[runs - 1].last || taken != blocks) return reset(blocks, runs);
     std::size_t sum = 0, first = 0;  // sum: of the runs' lengths and takes so far, 2 blocks in all
     for (std::size_t t = 0; t < runs; ++t) {
       sum += length(runs_[t]) + runs_[t].taken;
@@ -95,7 +94,7 @@ class BlockQueue {
   }
 
   std::unique_ptr<Run[]> runs_;
-  std::size_t capacity_ = 0, count_ = 0, blocks_ = 0;
+  std::size_t capacity_ = 0, count_ = 0;
 };
 
 }  // namespace tinydem
