@@ -15,7 +15,12 @@
 #   - tinydem alone: the cost of each effect (all on, then rolling,
 #     twisting, rotation, drag, sliding, orientation off in turn), time per particle-step
 #     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
-#     resident set per particle at 100,000.
+#     resident set per particle at 100,000;
+#   - the host's own ceiling for two threads, once per repeat
+#     (bench/bench_bandwidth.cpp): the same register arithmetic on one
+#     thread and on two, and the memory stream of 32 MB per thread, as
+#     2-thread / 1-thread throughput. On a shared host two vCPUs need not
+#     give twice one: the tinydem speed-up is to be read against these.
 # Throughputs are million particle-steps per second, min-max over repeats;
 # ratio = tinydem / LIGGGHTS, per repeat (runs next to each other), min-max.
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
@@ -57,8 +62,10 @@ if [ "$liggghts" = 1 ] && { ! command -v liggghts >/dev/null || ! command -v mpi
   $sudo_ apt-get install -y liggghts openmpi-bin >&2
 fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-make -C "$build" -j2 bench_settle >/dev/null
+make -C "$build" -j2 bench_settle bench_bandwidth >/dev/null
 bench="$build/bench_settle"
+host="$out/host.tsv"
+: > "$host"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # OpenMP threads that spin at a barrier take the core from the thread they
 # wait for when the machine has other work: with libgomp's default spin on a
@@ -78,6 +85,17 @@ tinydem() {
   echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" '{
     for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
     printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
+}
+
+# host_ceiling: one run of bench_bandwidth, appended to host.tsv as
+#   arithmetic <2-thread/1-thread throughput>   and   memory <the same>
+host_ceiling() {
+  "$build/bench_bandwidth" 32 | awk '
+    /^arithmetic, 1 thread/ { a1 = $(NF - 1) }
+    /^arithmetic, 2 thread/ { a2 = $(NF - 1) }
+    $1 == 32 && $2 == 1 { m1 = $3 }
+    $1 == 32 && $2 == 2 { m2 = $3 }
+    END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
 }
 
 # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
@@ -113,6 +131,7 @@ for c in "${cases[@]+"${cases[@]}"}"; do
   [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
 done
 for ((r = 1; r <= repeats; ++r)); do
+  host_ceiling
   for c in "${cases[@]+"${cases[@]}"}"; do
     read -r name nx ny nz dt extra <<< "$c"
     for t in 1 2; do
@@ -203,3 +222,8 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
       printf "peak resident set at %d spheres: %.1f MB, %.0f bytes per particle (whole process, 1 thread)\n", n["100k"], rss["100k", 1] / 1e6, rss["100k", 1] / n["100k"]
     }
   }' "$results"
+awk -F'\t' '
+  { if (!($1 in lo) || $2 < lo[$1]) lo[$1] = $2; if (!($1 in hi) || $2 > hi[$1]) hi[$1] = $2 }
+  END { if (!("arithmetic" in lo)) exit
+        printf "\nthe host, 2 threads / 1 (bench_bandwidth 32, once per repeat, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
+               lo["arithmetic"], hi["arithmetic"], lo["memory"], hi["memory"] }' "$host"

@@ -89,8 +89,8 @@ World::Memory World::memory() const {
     m.springs += spring_bytes(*l);
   }
   m.bins = bin_bytes(bins_) + bin_bytes(element_bins_);
-  m.blocks = bytes(cross_start_) + bytes(slot_place_) + bytes(cross_owner_) + bytes(cross_F_) + bytes(cross_T_) +
-             bytes(mesh_rows_) + bytes(mesh_row_gap_);
+  m.blocks = bytes(cross_start_) + bytes(slot_place_) + bytes(cross_owner_) + bytes(block_place_) +
+             bytes(cross_F_) + bytes(cross_T_) + bytes(mesh_rows_) + bytes(mesh_row_gap_) + bytes(block_mesh_row_);
   m.rebuild_scratch = bytes(pending_order_) + list_scratch_.bytes();
   return m;
 }

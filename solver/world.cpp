@@ -256,6 +256,8 @@ void World::build_blocks() {
   first.assign(n + 1, 0);
   for (std::uint32_t j : target) ++first[j + 1];
   for (std::size_t j = 0; j < n; ++j) first[j + 1] += first[j];
+  block_place_.resize(blocks + 1);
+  for (std::size_t b = 0; b <= blocks; ++b) block_place_[b] = first[std::min(n, b * B)];
   slot_place_.resize(target.size());
   cross_owner_.resize(target.size());
   for (std::size_t s = 0; s < target.size(); ++s) {
@@ -277,6 +279,12 @@ void World::build_blocks() {
         mesh_rows_.push_back(std::uint32_t(i));
         mesh_row_gap_.push_back(-kInf);  // until mesh_row_gaps(): never skipped
       }
+  // Rows ascending: block b's are those from its first particle's to the next block's.
+  block_mesh_row_.assign(blocks + 1, 0);
+  for (std::size_t b = 0, r = 0; b <= blocks; ++b) {
+    while (r < mesh_rows_.size() && mesh_rows_[r] < b * B) ++r;
+    block_mesh_row_[b] = std::uint32_t(r);
+  }
 }
 
 // For each row of mesh candidates, how far its particle may move before any

@@ -154,17 +154,20 @@ class World {
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   bool mesh_row_far(std::size_t i);  // every candidate of i well out of reach: their springs erased
+  // rows: the range of mesh_rows_ that lies in [lo, hi)
   template <class Fx>
-  void mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t);
+  void mesh_forces_batched(std::size_t lo, std::size_t hi, std::uint32_t first_row, std::uint32_t last_row, Vec3* f,
+                           Vec3* t);
   template <class Fx>
   void integrate();
   // f and t: the forces and torques of the block's particles, at their indices.
   template <class Fx, bool kOrientation>
-  void integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, MotionTally& tally);
+  void integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally);
   template <class Fx>
   void integrate_block_number(std::size_t b, Vec3* f, Vec3* t);
+  // the places [first, last) of cross_owner_: reactions left in slots by earlier blocks
   template <class Fx>
-  void add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const;  // left in slots by earlier blocks
+  void add_cross_reactions(std::size_t first, std::size_t last, Vec3* f, Vec3* t) const;
   bool parallel_step(std::int64_t blocks) const;  // a team of threads for this step (parallel_min)
   std::size_t reset_thread_scratch();             // returns the thread count it is sized for
   MotionTally merged_thread_tallies() const;
@@ -199,6 +202,7 @@ class World {
   std::vector<Element> mesh_built_;  // mesh at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
   std::vector<std::uint32_t> mesh_rows_;  // the particles with mesh candidates, ascending
+  std::vector<std::uint32_t> block_mesh_row_;  // per block, its first mesh row (a lookup, not a search per step)
   std::vector<double> mesh_row_gap_;      // per mesh row: how far its particle may move, beyond reach of all
   bool need_rebuild_ = true, mesh_dirty_ = true;
   double binned_r_max_ = 0;
@@ -208,6 +212,7 @@ class World {
   std::vector<std::uint32_t> cross_start_;    // per block, first slot
   std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
   std::vector<std::uint32_t> cross_owner_;    // place -> the particle that receives it (ascending)
+  std::vector<std::uint32_t> block_place_;    // per block, the first place its particles receive
   std::vector<Vec3> cross_F_, cross_T_;
   BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
   // Force and torque of each particle in the step (step scratch). step_batched

@@ -22,18 +22,6 @@
 
 namespace tinydem {
 
-namespace {
-
-// The entries [first, last) of an ascending index list that lie in [lo, hi).
-std::pair<std::size_t, std::size_t> run_within(const std::vector<std::uint32_t>& sorted, std::size_t lo,
-                                               std::size_t hi) {
-  const auto begin = sorted.begin();
-  const auto first = std::lower_bound(begin, sorted.end(), lo);
-  return {std::size_t(first - begin), std::size_t(std::lower_bound(first, sorted.end(), hi) - begin)};
-}
-
-}  // namespace
-
 template <class Fx>
 void World::compute_forces() {
   const std::size_t n = p_.size();
@@ -204,7 +192,7 @@ void World::step_batched() {
       run_batch();
       // Mesh forces come last in each particle's sum, as in compute_forces:
       // no pair after particle i's own row adds to f[i].
-      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi, f, t);
+      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi, block_mesh_row_[b], block_mesh_row_[b + 1], f, t);
       readers.finished(b, integrate);
     }
   }
@@ -300,7 +288,8 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
 // The mesh forces of particles [lo, hi) through wall batches, added to f
 // and t in the order mesh_forces would add them.
 template <class Fx>
-void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) {
+void World::mesh_forces_batched([[maybe_unused]] std::size_t lo, [[maybe_unused]] std::size_t hi,
+                                std::uint32_t first_row, std::uint32_t last_row, Vec3* f, Vec3* t) {
   WallBatch b;
   auto run = [&] {
     wall_forces<Fx>(b, law_pw_, cfg_.dt);
@@ -314,12 +303,12 @@ void World::mesh_forces_batched(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t
     }
     b.count = 0;
   };
-  const auto [first, last] = run_within(mesh_rows_, lo, hi);
+  assert(first_row == last_row || (mesh_rows_[first_row] >= lo && mesh_rows_[last_row - 1] < hi));
   // Rows whose particle has not moved far enough since the build to reach
   // any candidate have nothing to do (mesh_row_gaps); none while the mesh
   // moves (its faces are then no longer where the gaps were measured).
   const double moved_since_build = mesh_moved_bound();
-  for (std::size_t r = first; r < last; ++r) {
+  for (std::size_t r = first_row; r < last_row; ++r) {
     if (mesh_row_gap_[r] > moved_since_build) continue;
     const std::size_t i = mesh_rows_[r];
     if (mesh_row_far(i)) continue;  // no call, no touch slots
@@ -353,23 +342,23 @@ void World::integrate() {
 // calling thread's tally.
 template <class Fx>
 void World::integrate_block_number(std::size_t b, Vec3* f, Vec3* t) {
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
-  const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
   MotionTally& tally = thread_scratch_[std::size_t(omp_get_thread_num())].tally;
   if (cfg_.orientation)
-    integrate_block<Fx, true>(lo, hi, f, t, tally);
+    integrate_block<Fx, true>(b, f, t, tally);
   else
-    integrate_block<Fx, false>(lo, hi, f, t, tally);
+    integrate_block<Fx, false>(b, f, t, tally);
 }
 
-// Particles [lo, hi): the reactions left in slots by earlier blocks (in slot
-// order) added to f and t, then semi-implicit Euler; the extremes of their
+// Block b, particles [lo, hi): the reactions left in slots by earlier blocks
+// (in slot order) added to f and t, then semi-implicit Euler; the extremes of their
 // motion go into tally. The translation and the spin run over the particle
 // arrays, the rotation (with orientation) kLanes particles at a time.
 template <class Fx, bool kOrientation>
-void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, MotionTally& tally) {
+void World::integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally) {
+  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
   const double dt = cfg_.dt;
-  add_cross_reactions<Fx>(lo, hi, f, t);
+  add_cross_reactions<Fx>(block_place_[b], block_place_[b + 1], f, t);
   const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     f,               t,
                        x_built_.data(), p_.R.data(), p_.inv_m.data(), p_.inv_I.data(), drag_coeff_};
   const int outside = tally.outside;
@@ -404,8 +393,7 @@ void World::integrate_block(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t, Mo
 }
 
 template <class Fx>
-void World::add_cross_reactions(std::size_t lo, std::size_t hi, Vec3* f, Vec3* t) const {
-  const auto [first, last] = run_within(cross_owner_, lo, hi);
+void World::add_cross_reactions(std::size_t first, std::size_t last, Vec3* f, Vec3* t) const {
   for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = cross_owner_[k];
     f[i] -= cross_F_[k];
@@ -531,7 +519,7 @@ template <unsigned E>
 void World::forces_impl() {
   using Fx = Effects<E>;
   compute_forces<Fx>();
-  add_cross_reactions<Fx>(0, p_.size(), f_.data(), t_.data());
+  add_cross_reactions<Fx>(0, cross_owner_.size(), f_.data(), t_.data());
 }
 
 World::Forces World::forces() const {
