@@ -2,6 +2,7 @@
 # The performance issue's benchmark, tinydem against LIGGGHTS side by side.
 #
 #   bench/compare.sh [--repeats N] [--steps N] [--quick] [--no-liggghts] [--no-100k] [--effects-only] [--out DIR]
+#   bench/compare.sh --report DIR    the tables of an earlier run's results in DIR (one cut short, say)
 #
 # Runs the settling benchmark (bench/bench_settle.cpp and its LIGGGHTS twin
 # bench/liggghts/settle.in: the same lattice, radii, walls, material, time
@@ -16,11 +17,13 @@
 #     twisting, rotation, drag, sliding, orientation off in turn), time per particle-step
 #     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
 #     resident set per particle at 100,000;
-#   - the host's own ceiling for two threads, once per repeat
-#     (bench/bench_bandwidth.cpp): the same register arithmetic on one
-#     thread and on two, and the memory stream of 32 MB per thread, as
-#     2-thread / 1-thread throughput. On a shared host two vCPUs need not
-#     give twice one: the tinydem speed-up is to be read against these.
+#   - once per repeat, tinydem's 2-thread speed-up at 100,000 spheres from
+#     two runs back to back (1,000 + 1,000 steps, one thread then two),
+#     and right after them the host's own ceiling (bench/bench_bandwidth.cpp):
+#     the same register arithmetic on one thread and on two, and the
+#     memory stream of 32 MB per thread, as 2-thread / 1-thread throughput.
+#     On a shared host two vCPUs need not give twice one, and its speed
+#     changes between the table's runs, minutes apart.
 # Throughputs are million particle-steps per second, min-max over repeats;
 # ratio = tinydem / LIGGGHTS, per repeat (runs next to each other), min-max.
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
@@ -32,7 +35,7 @@
 # (Debian; as root or through sudo). Builds bench_settle in $BUILD (default build/).
 set -euo pipefail
 
-repeats=3 steps=5000 liggghts=1 big=1 cases_on=1 out=""
+repeats=3 steps=5000 liggghts=1 big=1 cases_on=1 out="" report=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --repeats) repeats="$2"; shift 2 ;;
@@ -42,7 +45,8 @@ while [ $# -gt 0 ]; do
     --no-100k) big=0; shift ;;
     --effects-only) cases_on=0 liggghts=0; shift ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+    --report) out="$2" report=1; shift 2 ;;
+    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
     *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -50,11 +54,21 @@ case "$repeats$steps" in *[!0-9]*) echo "compare.sh: --repeats and --steps take 
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD:-$root/build}"
+if [ "$report" = 1 ] && [ ! -s "$out/results.tsv" ]; then
+  echo "compare.sh: --report $out: no results.tsv there" >&2; exit 2
+fi
 if [ -z "$out" ]; then out="$(mktemp -d /tmp/tinydem-compare.XXXXXX)"; fi
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 results="$out/results.tsv"
+host="$out/host.tsv"
+# The runs, unless --report: the tables below are then made from DIR's files.
+if [ "$report" = 1 ]; then
+  { read -r steps repeats < "$out/params"; } 2>/dev/null || steps="?" repeats="?"
+else
 : > "$results"
+: > "$host"
+echo "$steps $repeats" > "$out/params"
 
 if [ "$liggghts" = 1 ] && { ! command -v liggghts >/dev/null || ! command -v mpirun >/dev/null; }; then
   echo "installing liggghts and openmpi-bin ..." >&2
@@ -64,8 +78,6 @@ fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 make -C "$build" -j2 bench_settle bench_bandwidth >/dev/null
 bench="$build/bench_settle"
-host="$out/host.tsv"
-: > "$host"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # OpenMP threads that spin at a barrier take the core from the thread they
 # wait for when the machine has other work: with libgomp's default spin on a
@@ -96,6 +108,15 @@ host_ceiling() {
     $1 == 32 && $2 == 1 { m1 = $3 }
     $1 == 32 && $2 == 2 { m2 = $3 }
     END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
+}
+
+# speedup_pair: bench_settle 50 50 40 1000 on one thread, then on two,
+# appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
+speedup_pair() {
+  { OMP_NUM_THREADS=1 "$bench" 50 50 40 1000 --no-orientation
+    OMP_NUM_THREADS=2 "$bench" 50 50 40 1000 --no-orientation; } | awk '
+    { for (k = 1; k < NF; k += 2) v[NR, $k] = $(k + 1) }
+    END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / v[1, "settle"], v[2, "bed"] / v[1, "bed"] }' >> "$host"
 }
 
 # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
@@ -131,6 +152,7 @@ for c in "${cases[@]+"${cases[@]}"}"; do
   [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
 done
 for ((r = 1; r <= repeats; ++r)); do
+  [ "$big" = 1 ] && [ "$cases_on" = 1 ] && speedup_pair
   host_ceiling
   for c in "${cases[@]+"${cases[@]}"}"; do
     read -r name nx ny nz dt extra <<< "$c"
@@ -156,6 +178,7 @@ for ((r = 1; r <= repeats; ++r)); do
   tinydem "size-30k" 1 30 30 33 --no-orientation
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+fi  # report
 
 awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   function range(a, b) { return a == b ? sprintf("%.2f", a) : sprintf("%.2f-%.2f", a, b) }
@@ -171,7 +194,7 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
     if (!(c in seen)) { seen[c] = 1; order[++nc] = c }
   }
   END {
-    printf "\nThroughput, million particle-steps per second (min-max over %d repeats, %d steps per phase)\n", repeats, steps
+    printf "\nThroughput, million particle-steps per second (min-max over %s repeats, %s steps per phase)\n", repeats, steps
     printf "ratio = tinydem / LIGGGHTS in the same repeat, min-max\n\n"
     printf "tinydem runs as LIGGGHTS does, without tracking orientations; \"tinydem + q\" tracks them (its cost)\n\n"
     printf "| case | threads/ranks | phase | tinydem | tinydem + q | LIGGGHTS planes | ratio | LIGGGHTS mesh | ratio |\n|---|---|---|---|---|---|---|---|---|\n"
@@ -223,7 +246,11 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
     }
   }' "$results"
 awk -F'\t' '
-  { if (!($1 in lo) || $2 < lo[$1]) lo[$1] = $2; if (!($1 in hi) || $2 > hi[$1]) hi[$1] = $2 }
-  END { if (!("arithmetic" in lo)) exit
-        printf "\nthe host, 2 threads / 1 (bench_bandwidth 32, once per repeat, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
-               lo["arithmetic"], hi["arithmetic"], lo["memory"], hi["memory"] }' "$host"
+  function upd(key, x) { if (!(key in lo) || x < lo[key]) lo[key] = x; if (!(key in hi) || x > hi[key]) hi[key] = x }
+  { upd($1, $2); if (NF > 2) upd($1 "-bed", $3) }
+  END { if ("speedup" in lo)
+          printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle 50 50 40 1000, once per repeat, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n",
+                 lo["speedup"], hi["speedup"], lo["speedup-bed"], hi["speedup-bed"]
+        if ("arithmetic" in lo)
+          printf "the host, 2 threads / 1, right after them (bench_bandwidth 32, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
+                 lo["arithmetic"], hi["arithmetic"], lo["memory"], hi["memory"] }' "$host"
