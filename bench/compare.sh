@@ -66,118 +66,122 @@ host="$out/host.tsv"
 if [ "$report" = 1 ]; then
   { read -r steps repeats < "$out/params"; } 2>/dev/null || steps="?" repeats="?"
 else
-: > "$results"
-: > "$host"
-echo "$steps $repeats" > "$out/params"
+  : > "$results"
+  : > "$host"
+  echo "$steps $repeats" > "$out/params"
 
-if [ "$liggghts" = 1 ] && { ! command -v liggghts >/dev/null || ! command -v mpirun >/dev/null; }; then
-  echo "installing liggghts and openmpi-bin ..." >&2
-  sudo_=""; [ "$(id -u)" = 0 ] || sudo_=sudo
-  $sudo_ apt-get install -y liggghts openmpi-bin >&2
-fi
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-make -C "$build" -j2 bench_settle bench_bandwidth >/dev/null
-bench="$build/bench_settle"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# OpenMP threads that spin at a barrier take the core from the thread they
-# wait for when the machine has other work: with libgomp's default spin on a
-# shared 2-core machine a 2-thread run drops ten-fold, and threads that sleep
-# at once pay a wake-up per loop. Waiting threads spin briefly, then sleep,
-# as in tinydem itself (scenes/main.cpp); set OMP_WAIT_POLICY=passive or
-# GOMP_SPINCOUNT to compare.
-if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-10000}"; fi
+  if [ "$liggghts" = 1 ] && { ! command -v liggghts >/dev/null || ! command -v mpirun >/dev/null; }; then
+    echo "installing liggghts and openmpi-bin ..." >&2
+    sudo_=""; [ "$(id -u)" = 0 ] || sudo_=sudo
+    $sudo_ apt-get install -y liggghts openmpi-bin >&2
+  fi
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  make -C "$build" -j2 bench_settle bench_bandwidth >/dev/null
+  bench="$build/bench_settle"
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  # OpenMP threads that spin at a barrier take the core from the thread they
+  # wait for when the machine has other work: with libgomp's default spin on a
+  # shared 2-core machine a 2-thread run drops ten-fold, and threads that sleep
+  # at once pay a wake-up per loop. Waiting threads spin briefly, then sleep,
+  # as in tinydem itself (scenes/main.cpp); set OMP_WAIT_POLICY=passive or
+  # GOMP_SPINCOUNT to compare.
+  if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-10000}"; fi
 
-# tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
-#   CASE code threads particles settle bed rss contacts rebuilds
-# (code: tinydem, or $CODE when set).
-tinydem() {
-  local case_="$1" threads="$2"; shift 2
-  local line
-  line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
-  echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" '{
-    for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
-    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
-}
+  # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
+  #   CASE code threads particles settle bed rss contacts rebuilds
+  # (code: tinydem, or $CODE when set).
+  tinydem() {
+    local case_="$1" threads="$2"; shift 2
+    local line
+    line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
+    echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" '{
+      for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
+      printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
+  }
 
-# host_ceiling: one run of bench_bandwidth, appended to host.tsv as
-#   arithmetic <2-thread/1-thread throughput>   and   memory <the same>
-host_ceiling() {
-  "$build/bench_bandwidth" 32 | awk '
-    /^arithmetic, 1 thread/ { a1 = $(NF - 1) }
-    /^arithmetic, 2 thread/ { a2 = $(NF - 1) }
-    $1 == 32 && $2 == 1 { m1 = $3 }
-    $1 == 32 && $2 == 2 { m2 = $3 }
-    END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
-}
+  # host_ceiling: one run of bench_bandwidth, appended to host.tsv as
+  #   arithmetic <2-thread/1-thread throughput>   and   memory <the same>
+  host_ceiling() {
+    "$build/bench_bandwidth" 32 | awk '
+      /^arithmetic, 1 thread/ { a1 = $(NF - 1) }
+      /^arithmetic, 2 thread/ { a2 = $(NF - 1) }
+      $1 == 32 && $2 == 1 { m1 = $3 }
+      $1 == 32 && $2 == 2 { m2 = $3 }
+      END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
+  }
 
-# speedup_pair: bench_settle 50 50 40 1000 on one thread, then on two,
-# appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
-speedup_pair() {
-  { OMP_NUM_THREADS=1 "$bench" 50 50 40 1000 --no-orientation
-    OMP_NUM_THREADS=2 "$bench" 50 50 40 1000 --no-orientation; } | awk '
-    { for (k = 1; k < NF; k += 2) v[NR, $k] = $(k + 1) }
-    END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / v[1, "settle"], v[2, "bed"] / v[1, "bed"] }' >> "$host"
-}
+  # The 100,000-sphere lattice, for its case and for speedup_pair.
+  big_lattice="50 50 40"
 
-# liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
-liggghts_run() {
-  local case_="$1" ranks="$2" walls="$3" dt="$4" dir="$5" log
-  local cmd=(liggghts -var dt "$dt" -var steps "$steps" -var walls "$walls" -in settle.in -log none)
-  [ "$ranks" = 1 ] || cmd=(mpirun -np "$ranks" "${cmd[@]}")
-  log="$(cd "$dir" && "${cmd[@]}" 2>&1)" || { echo "$log" | tail -20 >&2; echo "compare.sh: LIGGGHTS failed in $dir" >&2; exit 1; }
-  echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" '
-    /^Loop time of/ { t[++n] = $4; steps = $9; atoms = $12 }
-    END { if (n < 2) exit 1
-          printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\t-\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
-}
+  # speedup_pair: bench_settle $big_lattice 1000 on one thread, then on two,
+  # appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
+  speedup_pair() {
+    # shellcheck disable=SC2086  # the lattice is three words
+    { OMP_NUM_THREADS=1 "$bench" $big_lattice 1000 --no-orientation
+      OMP_NUM_THREADS=2 "$bench" $big_lattice 1000 --no-orientation; } | awk '
+      { for (k = 1; k < NF; k += 2) v[NR, $k] = $(k + 1) }
+      END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / v[1, "settle"], v[2, "bed"] / v[1, "bed"] }' >> "$host"
+  }
 
-# prepare CASE NX NY NZ [options]: the LIGGGHTS working directory of a case.
-prepare() {
-  local dir="$out/$1"; shift
-  mkdir -p "$dir"
-  cp "$root"/bench/liggghts/*.in "$dir/"
-  "$bench" "$1" "$2" "$3" 1 "${@:4}" --liggghts "$dir" >/dev/null
-}
+  # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
+  liggghts_run() {
+    local case_="$1" ranks="$2" walls="$3" dt="$4" dir="$5" log
+    local cmd=(liggghts -var dt "$dt" -var steps "$steps" -var walls "$walls" -in settle.in -log none)
+    [ "$ranks" = 1 ] || cmd=(mpirun -np "$ranks" "${cmd[@]}")
+    log="$(cd "$dir" && "${cmd[@]}" 2>&1)" || { echo "$log" | tail -20 >&2; echo "compare.sh: LIGGGHTS failed in $dir" >&2; exit 1; }
+    echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" '
+      /^Loop time of/ { t[++n] = $4; steps = $9; atoms = $12 }
+      END { if (n < 2) exit 1
+            printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\t-\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
+  }
 
-cases=()
-if [ "$cases_on" = 1 ]; then
-  cases=("10k 20 20 25 1.5e-4")
-  [ "$big" = 1 ] && cases+=("100k 50 50 40 1.5e-4")
-  cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
-fi
+  # prepare CASE NX NY NZ [options]: the LIGGGHTS working directory of a case.
+  prepare() {
+    local dir="$out/$1"; shift
+    mkdir -p "$dir"
+    cp "$root"/bench/liggghts/*.in "$dir/"
+    "$bench" "$1" "$2" "$3" 1 "${@:4}" --liggghts "$dir" >/dev/null
+  }
 
-echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset} GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-unset}); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-for c in "${cases[@]+"${cases[@]}"}"; do
-  read -r name nx ny nz dt extra <<< "$c"
-  [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
-done
-for ((r = 1; r <= repeats; ++r)); do
-  [ "$big" = 1 ] && [ "$cases_on" = 1 ] && speedup_pair
-  host_ceiling
+  cases=()
+  if [ "$cases_on" = 1 ]; then
+    cases=("10k 20 20 25 1.5e-4")
+    [ "$big" = 1 ] && cases+=("100k $big_lattice 1.5e-4")
+    cases+=("poly-10k 20 20 25 6e-5 --poly 0.002 0.01")
+  fi
+
+  echo "results in $out (steps $steps per phase, $repeats repeats, OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset} GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-unset}); load before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
   for c in "${cases[@]+"${cases[@]}"}"; do
     read -r name nx ny nz dt extra <<< "$c"
-    for t in 1 2; do
-      echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
-      # Equal physics: LIGGGHTS (fix nve/sphere) does not track orientations.
-      tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" --no-orientation $extra
-      CODE=tinydem-q tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
-      if [ "$liggghts" = 1 ]; then
-        liggghts_run "$name" "$t" planes "$dt" "$out/$name"
-        liggghts_run "$name" "$t" mesh "$dt" "$out/$name"
-      fi
+    [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
+  done
+  for ((r = 1; r <= repeats; ++r)); do
+    [ "$big" = 1 ] && [ "$cases_on" = 1 ] && speedup_pair
+    host_ceiling
+    for c in "${cases[@]+"${cases[@]}"}"; do
+      read -r name nx ny nz dt extra <<< "$c"
+      for t in 1 2; do
+        echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
+        # Equal physics: LIGGGHTS (fix nve/sphere) does not track orientations.
+        tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" --no-orientation $extra
+        CODE=tinydem-q tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
+        if [ "$liggghts" = 1 ]; then
+          liggghts_run "$name" "$t" planes "$dt" "$out/$name"
+          liggghts_run "$name" "$t" mesh "$dt" "$out/$name"
+        fi
+      done
     done
+    # tinydem alone: effects, and sizes for the time per particle-step
+    all=rotation,sliding,rolling,twisting,drag,mesh
+    for off in none rolling twisting rotation drag sliding; do
+      fx="$(echo ",$all," | sed "s/,$off,/,/; s/^,//; s/,$//")"
+      tinydem "effects-all-but-$off" 1 20 20 25 --effects "$fx"
+    done
+    tinydem "effects-all-but-orientation" 1 20 20 25 --effects "$all" --no-orientation
+    tinydem "size-1k" 1 10 10 10 --no-orientation
+    tinydem "size-30k" 1 30 30 33 --no-orientation
   done
-  # tinydem alone: effects, and sizes for the time per particle-step
-  all=rotation,sliding,rolling,twisting,drag,mesh
-  for off in none rolling twisting rotation drag sliding; do
-    fx="$(echo ",$all," | sed "s/,$off,/,/; s/^,//; s/,$//")"
-    tinydem "effects-all-but-$off" 1 20 20 25 --effects "$fx"
-  done
-  tinydem "effects-all-but-orientation" 1 20 20 25 --effects "$all" --no-orientation
-  tinydem "size-1k" 1 10 10 10 --no-orientation
-  tinydem "size-30k" 1 30 30 33 --no-orientation
-done
-echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 fi  # report
 
 awk -F'\t' -v steps="$steps" -v repeats="$repeats" '

@@ -154,10 +154,8 @@ class World {
   template <class Fx>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   bool mesh_row_far(std::size_t i);  // every candidate of i well out of reach: their springs erased
-  // rows: the range of mesh_rows_ that lies in [lo, hi)
   template <class Fx>
-  void mesh_forces_batched(std::size_t lo, std::size_t hi, std::uint32_t first_row, std::uint32_t last_row, Vec3* f,
-                           Vec3* t);
+  void mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t);
   template <class Fx>
   void integrate();
   // f and t: the forces and torques of the block's particles, at their indices.

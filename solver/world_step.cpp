@@ -192,7 +192,7 @@ void World::step_batched() {
       run_batch();
       // Mesh forces come last in each particle's sum, as in compute_forces:
       // no pair after particle i's own row adds to f[i].
-      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(lo, hi, block_mesh_row_[b], block_mesh_row_[b + 1], f, t);
+      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(b, f, t);
       readers.finished(b, integrate);
     }
   }
@@ -285,11 +285,10 @@ void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
   });
 }
 
-// The mesh forces of particles [lo, hi) through wall batches, added to f
+// The mesh forces of the particles of a block through wall batches, added to f
 // and t in the order mesh_forces would add them.
 template <class Fx>
-void World::mesh_forces_batched([[maybe_unused]] std::size_t lo, [[maybe_unused]] std::size_t hi,
-                                std::uint32_t first_row, std::uint32_t last_row, Vec3* f, Vec3* t) {
+void World::mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t) {
   WallBatch b;
   auto run = [&] {
     wall_forces<Fx>(b, law_pw_, cfg_.dt);
@@ -303,12 +302,11 @@ void World::mesh_forces_batched([[maybe_unused]] std::size_t lo, [[maybe_unused]
     }
     b.count = 0;
   };
-  assert(first_row == last_row || (mesh_rows_[first_row] >= lo && mesh_rows_[last_row - 1] < hi));
   // Rows whose particle has not moved far enough since the build to reach
   // any candidate have nothing to do (mesh_row_gaps); none while the mesh
   // moves (its faces are then no longer where the gaps were measured).
   const double moved_since_build = mesh_moved_bound();
-  for (std::size_t r = first_row; r < last_row; ++r) {
+  for (std::size_t r = block_mesh_row_[block]; r < block_mesh_row_[block + 1]; ++r) {
     if (mesh_row_gap_[r] > moved_since_build) continue;
     const std::size_t i = mesh_rows_[r];
     if (mesh_row_far(i)) continue;  // no call, no touch slots
