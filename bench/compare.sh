@@ -25,7 +25,12 @@
 #     On a shared host two vCPUs need not give twice one, and its speed
 #     changes between the table's runs, minutes apart.
 # Throughputs are million particle-steps per second, min-max over repeats;
-# ratio = tinydem / LIGGGHTS, per repeat (runs next to each other), min-max.
+# ratio = tinydem / LIGGGHTS, per repeat, min-max. Each LIGGGHTS run is
+# bracketed by tinydem runs (tinydem, LIGGGHTS planes, tinydem, LIGGGHTS
+# mesh, tinydem): its ratio takes the geometric mean of the tinydem runs
+# just before and just after it, so that a host whose speed drifts during
+# the minutes of a LIGGGHTS run tilts neither code. The speed-up pair is
+# bracketed the same way (one thread, two, one again).
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
 # --quick (= --repeats 1 --steps 1000), --no-liggghts (tinydem only),
 # --no-100k (skip the 100,000-sphere runs), --effects-only (only the effect
@@ -46,7 +51,7 @@ while [ $# -gt 0 ]; do
     --effects-only) cases_on=0 liggghts=0; shift ;;
     --out) out="$2"; shift 2 ;;
     --report) out="$2" report=1; shift 2 ;;
-    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,37p' "$0"; exit 0 ;;
     *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -88,15 +93,15 @@ else
   if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-10000}"; fi
 
   # tinydem CASE THREADS NX NY NZ [bench_settle options]: one run, appended to results.tsv as
-  #   CASE code threads particles settle bed rss contacts rebuilds
-  # (code: tinydem, or $CODE when set).
+  #   CASE code threads particles settle bed rss contacts rebuilds repeat
+  # (code: tinydem, or $CODE when set; repeat: $r, the loop's).
   tinydem() {
     local case_="$1" threads="$2"; shift 2
     local line
     line="$(OMP_NUM_THREADS="$threads" "$bench" "$1" "$2" "$3" "$steps" "${@:4}")"
-    echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" '{
+    echo "$line" | awk -v c="$case_" -v t="$threads" -v code="${CODE:-tinydem}" -v r="$r" '{
       for (k = 1; k < NF; k += 2) v[$k] = $(k + 1)
-      printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"] }' >> "$results"
+      printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", c, code, t, v["particles"], v["settle"], v["bed"], v["rss"], v["contacts"], v["rebuilds"], r }' >> "$results"
   }
 
   # host_ceiling: one run of bench_bandwidth, appended to host.tsv as
@@ -113,14 +118,17 @@ else
   # The 100,000-sphere lattice, for its case and for speedup_pair.
   big_lattice="50 50 40"
 
-  # speedup_pair: bench_settle $big_lattice 1000 on one thread, then on two,
-  # appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
+  # speedup_pair: bench_settle $big_lattice 1000 on one thread, on two, then
+  # on one again, appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
+  # (2/1: the 2-thread run against the geometric mean of the 1-thread runs)
   speedup_pair() {
     # shellcheck disable=SC2086  # the lattice is three words
     { OMP_NUM_THREADS=1 "$bench" $big_lattice 1000 --no-orientation
-      OMP_NUM_THREADS=2 "$bench" $big_lattice 1000 --no-orientation; } | awk '
+      OMP_NUM_THREADS=2 "$bench" $big_lattice 1000 --no-orientation
+      OMP_NUM_THREADS=1 "$bench" $big_lattice 1000 --no-orientation; } | awk '
       { for (k = 1; k < NF; k += 2) v[NR, $k] = $(k + 1) }
-      END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / v[1, "settle"], v[2, "bed"] / v[1, "bed"] }' >> "$host"
+      END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / sqrt(v[1, "settle"] * v[3, "settle"]),
+                   v[2, "bed"] / sqrt(v[1, "bed"] * v[3, "bed"]) }' >> "$host"
   }
 
   # liggghts CASE RANKS WALLS DT DIR: one run in DIR (prepared by bench_settle --liggghts).
@@ -129,10 +137,10 @@ else
     local cmd=(liggghts -var dt "$dt" -var steps "$steps" -var walls "$walls" -in settle.in -log none)
     [ "$ranks" = 1 ] || cmd=(mpirun -np "$ranks" "${cmd[@]}")
     log="$(cd "$dir" && "${cmd[@]}" 2>&1)" || { echo "$log" | tail -20 >&2; echo "compare.sh: LIGGGHTS failed in $dir" >&2; exit 1; }
-    echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" '
+    echo "$log" | awk -v c="$case_" -v r="$ranks" -v w="$walls" -v rep="$r" '
       /^Loop time of/ { t[++n] = $4; steps = $9; atoms = $12 }
       END { if (n < 2) exit 1
-            printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\t-\t-\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6 }' >> "$results"
+            printf "%s\tliggghts-%s\t%s\t%s\t%.3f\t%.3f\t-\t-\t-\t%s\n", c, w, r, atoms, atoms * steps / t[1] * 1e-6, atoms * steps / t[2] * 1e-6, rep }' >> "$results"
   }
 
   # prepare CASE NX NY NZ [options]: the LIGGGHTS working directory of a case.
@@ -163,12 +171,15 @@ else
       for t in 1 2; do
         echo "repeat $r: $name, $t thread(s) / rank(s)" >&2
         # Equal physics: LIGGGHTS (fix nve/sphere) does not track orientations.
+        # Each LIGGGHTS run between two tinydem runs.
         tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" --no-orientation $extra
-        CODE=tinydem-q tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
         if [ "$liggghts" = 1 ]; then
-          liggghts_run "$name" "$t" planes "$dt" "$out/$name"
-          liggghts_run "$name" "$t" mesh "$dt" "$out/$name"
+          for walls in planes mesh; do
+            liggghts_run "$name" "$t" "$walls" "$dt" "$out/$name"
+            tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" --no-orientation $extra
+          done
         fi
+        CODE=tinydem-q tinydem "$name" "$t" "$nx" "$ny" "$nz" --dt "$dt" $extra
       done
     done
     # tinydem alone: effects, and sizes for the time per particle-step
@@ -187,11 +198,22 @@ fi  # report
 awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   function range(a, b) { return a == b ? sprintf("%.2f", a) : sprintf("%.2f-%.2f", a, b) }
   function upd(key, x) { if (!(key in lo) || x < lo[key]) lo[key] = x; if (!(key in hi) || x > hi[key]) hi[key] = x }
+  # tinydem in phase ph around row m (a LIGGGHTS run): the geometric mean of
+  # the tinydem runs of its case, thread count and repeat just before and
+  # just after it (the one there is, when only one is)
+  function around(m, ph,   a, x, y) {
+    x = y = 0
+    for (a = m - 1; a >= 1 && !x; --a) if (same(a, m)) x = ph == "settle" ? rs[a] : rb[a]
+    for (a = m + 1; a <= rows && !y; ++a) if (same(a, m)) y = ph == "settle" ? rs[a] : rb[a]
+    return x && y ? sqrt(x * y) : x ? x : y
+  }
+  function same(a, m) { return rcode[a] == "tinydem" && rc[a] == rc[m] && rt[a] == rt[m] && rr[a] == rr[m] }
   {
     c = $1; code = $2; t = $3; n[c] = $4
-    cnt[c, code, t]++
-    k = cnt[c, code, t]
-    v["settle", c, code, t, k] = $5; v["bed", c, code, t, k] = $6
+    ++rows; rc[rows] = c; rcode[rows] = code; rt[rows] = t; rs[rows] = $5; rb[rows] = $6
+    # the repeat: column 10; results of before it had one tinydem run per repeat, first
+    if (NF >= 10) rr[rows] = $10
+    else { if (code == "tinydem") ++runs[c, t]; rr[rows] = runs[c, t] }
     upd("settle" SUBSEP c SUBSEP code SUBSEP t, $5); upd("bed" SUBSEP c SUBSEP code SUBSEP t, $6)
     if ($7 != "-") rss[c, t] = ($7 > rss[c, t]) ? $7 : rss[c, t]
     if ($8 != "-") { contacts[c] = $8; rebuilds[c] = $9 }
@@ -199,7 +221,7 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   }
   END {
     printf "\nThroughput, million particle-steps per second (min-max over %s repeats, %s steps per phase)\n", repeats, steps
-    printf "ratio = tinydem / LIGGGHTS in the same repeat, min-max\n\n"
+    printf "ratio = tinydem / LIGGGHTS in the same repeat, min-max; tinydem there: the geometric mean of its runs just before and after that LIGGGHTS run\n\n"
     printf "tinydem runs as LIGGGHTS does, without tracking orientations; \"tinydem + q\" tracks them (its cost)\n\n"
     printf "| case | threads/ranks | phase | tinydem | tinydem + q | LIGGGHTS planes | ratio | LIGGGHTS mesh | ratio |\n|---|---|---|---|---|---|---|---|---|\n"
     for (i = 1; i <= nc; ++i) {
@@ -213,8 +235,9 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
           code = w == 1 ? "liggghts-planes" : "liggghts-mesh"
           if (!((ph, c, code, t) in lo)) { line = line " | - | -"; continue }
           rmin = 1e30; rmax = 0
-          for (k = 1; k <= cnt[c, code, t] && k <= cnt[c, "tinydem", t]; ++k) {
-            q = v[ph, c, "tinydem", t, k] / v[ph, c, code, t, k]
+          for (m = 1; m <= rows; ++m) {
+            if (rcode[m] != code || rc[m] != c || rt[m] != t || !(ref = around(m, ph))) continue
+            q = ref / (ph == "settle" ? rs[m] : rb[m])
             if (q < rmin) rmin = q; if (q > rmax) rmax = q
           }
           line = line sprintf(" | %s | %s", range(lo[ph, c, code, t], hi[ph, c, code, t]), range(rmin, rmax))
@@ -253,7 +276,7 @@ awk -F'\t' '
   function upd(key, x) { if (!(key in lo) || x < lo[key]) lo[key] = x; if (!(key in hi) || x > hi[key]) hi[key] = x }
   { upd($1, $2); if (NF > 2) upd($1 "-bed", $3) }
   END { if ("speedup" in lo)
-          printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle 50 50 40 1000, once per repeat, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n",
+          printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle 50 50 40 1000 on 1, 2, 1 threads, once per repeat; 2 against the mean of the 1s, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n",
                  lo["speedup"], hi["speedup"], lo["speedup-bed"], hi["speedup-bed"]
         if ("arithmetic" in lo)
           printf "the host, 2 threads / 1, right after them (bench_bandwidth 32, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
