@@ -18,7 +18,8 @@
 #     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
 #     resident set per particle at 100,000;
 #   - once per repeat, tinydem's 2-thread speed-up at 100,000 spheres from
-#     two runs back to back (1,000 + 1,000 steps, one thread then two),
+#     three runs back to back (1,000 + 1,000 steps; one thread, two, one
+#     again: the two-thread run against the geometric mean of the others),
 #     and right after them the host's own ceiling (bench/bench_bandwidth.cpp):
 #     the same register arithmetic on one thread and on two, and the
 #     memory stream of 32 MB per thread, as 2-thread / 1-thread throughput.
@@ -29,8 +30,7 @@
 # bracketed by tinydem runs (tinydem, LIGGGHTS planes, tinydem, LIGGGHTS
 # mesh, tinydem): its ratio takes the geometric mean of the tinydem runs
 # just before and just after it, so that a host whose speed drifts during
-# the minutes of a LIGGGHTS run tilts neither code. The speed-up pair is
-# bracketed the same way (one thread, two, one again).
+# the minutes of a LIGGGHTS run tilts neither code.
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
 # --quick (= --repeats 1 --steps 1000), --no-liggghts (tinydem only),
 # --no-100k (skip the 100,000-sphere runs), --effects-only (only the effect
@@ -51,7 +51,7 @@ while [ $# -gt 0 ]; do
     --effects-only) cases_on=0 liggghts=0; shift ;;
     --out) out="$2"; shift 2 ;;
     --report) out="$2" report=1; shift 2 ;;
-    -h|--help) sed -n '2,37p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,40p' "$0"; exit 0 ;;
     *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -66,6 +66,8 @@ if [ -z "$out" ]; then out="$(mktemp -d /tmp/tinydem-compare.XXXXXX)"; fi
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 results="$out/results.tsv"
+# The 100,000-sphere lattice, for its case, for speedup_pair and its line in the report.
+big_lattice="50 50 40"
 host="$out/host.tsv"
 # The runs, unless --report: the tables below are then made from DIR's files.
 if [ "$report" = 1 ]; then
@@ -114,9 +116,6 @@ else
       $1 == 32 && $2 == 2 { m2 = $3 }
       END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
   }
-
-  # The 100,000-sphere lattice, for its case and for speedup_pair.
-  big_lattice="50 50 40"
 
   # speedup_pair: bench_settle $big_lattice 1000 on one thread, on two, then
   # on one again, appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
@@ -272,11 +271,11 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
       printf "peak resident set at %d spheres: %.1f MB, %.0f bytes per particle (whole process, 1 thread)\n", n["100k"], rss["100k", 1] / 1e6, rss["100k", 1] / n["100k"]
     }
   }' "$results"
-awk -F'\t' '
+awk -F'\t' -v lattice="$big_lattice" '
   function upd(key, x) { if (!(key in lo) || x < lo[key]) lo[key] = x; if (!(key in hi) || x > hi[key]) hi[key] = x }
   { upd($1, $2); if (NF > 2) upd($1 "-bed", $3) }
   END { if ("speedup" in lo)
-          printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle 50 50 40 1000 on 1, 2, 1 threads, once per repeat; 2 against the mean of the 1s, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n",
+          printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle %s 1000 on 1, 2, 1 threads, once per repeat; 2 against the mean of the 1s, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n", lattice,
                  lo["speedup"], hi["speedup"], lo["speedup-bed"], hi["speedup-bed"]
         if ("arithmetic" in lo)
           printf "the host, 2 threads / 1, right after them (bench_bandwidth 32, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
