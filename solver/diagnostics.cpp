@@ -84,7 +84,7 @@ World::Memory World::memory() const {
   m.particles = bytes(p_.x) + bytes(p_.v) + bytes(p_.w) + bytes(p_.q) + bytes(p_.R) + bytes(p_.inv_m) +
                 bytes(p_.inv_I) + bytes(p_.id) + bytes(f_) + bytes(t_) + bytes(x_built_) + bytes(escaped_);
   for (const ThreadScratch& s : thread_scratch_) m.particles += bytes(s.f) + bytes(s.t);
-  for (const PairList* l : {&pairs_, &mesh_pairs_, &history_}) {
+  for (const PairList* l : {&pairs_, &mesh_pairs_, &old_pairs_, &old_mesh_pairs_}) {
     m.pair_lists += list_bytes(*l);
     m.springs += spring_bytes(*l);
   }

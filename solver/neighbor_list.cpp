@@ -208,39 +208,6 @@ void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const P
   });
 }
 
-void compact_history(const PairList& list, PairList& out) {
-  const bool s = !list.u_s.empty(), r = !list.u_r.empty(), t = !list.u_t.empty();
-  const auto kept = [&](std::uint32_t k) {  // a zero spring is what a new pair starts with
-    return (s && norm2(list.u_s[k]) != 0) || (r && norm2(list.u_r[k]) != 0) || (t && list.u_t[k] != 0);
-  };
-  const std::int64_t n = std::int64_t(list.rows());
-  out.start.assign(std::size_t(n) + 1, 0);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    std::uint32_t count = 0;
-    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) count += kept(k);
-    out.start[i + 1] = count;
-  }
-  for (std::int64_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
-  const std::size_t total = out.start[n];
-  out.other.resize(total);
-  out.u_s.resize(s ? total : 0);
-  out.u_r.resize(r ? total : 0);
-  out.u_t.resize(t ? total : 0);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    std::uint32_t to = out.start[i];
-    for (std::uint32_t k = list.start[i]; k < list.start[i + 1]; ++k) {
-      if (!kept(k)) continue;
-      out.other[to] = list.other[k];
-      if (s) out.u_s[to] = list.u_s[k];
-      if (r) out.u_r[to] = list.u_r[k];
-      if (t) out.u_t[to] = list.u_t[k];
-      ++to;
-    }
-  }
-}
-
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric) {
   if (fresh.u_s.empty() && fresh.u_r.empty() && fresh.u_t.empty()) return;

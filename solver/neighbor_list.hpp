@@ -63,10 +63,6 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
                      double skin, PairList& out, ListScratch& scratch);
 
-// The pairs of list whose springs are not all zero, with their springs (the
-// touching pairs): what carry_history needs of a list rebuilt in place.
-void compact_history(const PairList& list, PairList& out);
-
 // Sets the springs of fresh: those of pairs present in both lists are copied,
 // the others are zero. old_index maps a particle's
 // new index to its index in the old list (kNoIndex for a new particle);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "effects.hpp"
 #include "mesh_contact.hpp"
@@ -195,20 +196,20 @@ void World::rebuild(bool sort) {
   binned_r_max_ = r_max;
   bins_.build(grid_, p_.x, list_scratch_);
 
-  // The lists are built in place, their storage reused from build to build
-  // (a long run then does not fragment the heap); the springs they carry
-  // over wait in history_ meanwhile.
-  compact_history(pairs_, history_);
+  // The new lists are built in the storage of the lists before the last
+  // ones (a long run then allocates little and does not fragment the heap),
+  // and take their springs from the last ones, which keep them until then.
+  std::swap(pairs_, old_pairs_);
   build_pair_list(grid_, bins_, p_, cfg_.skin, pairs_, list_scratch_);
   pairs_.size_history(cfg_.effects);
-  carry_history(history_, pairs_, old_index, true);
+  carry_history(old_pairs_, pairs_, old_index, true);
 
   if (cfg_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(grid_, mesh_, r_max, cfg_.skin, element_bins_);
-    compact_history(mesh_pairs_, history_);
+    std::swap(mesh_pairs_, old_mesh_pairs_);
     build_mesh_list(grid_, element_bins_, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
     mesh_pairs_.size_history(cfg_.effects);
-    carry_history(history_, mesh_pairs_, old_index, false);
+    carry_history(old_mesh_pairs_, mesh_pairs_, old_index, false);
     mesh_built_ = mesh_.elements;
   }
   mesh_dirty_ = false;

@@ -194,7 +194,10 @@ class World {
   CellGrid grid_;
   CellBins bins_, element_bins_;
   PairList pairs_, mesh_pairs_;
-  PairList history_;                         // springs of the touching pairs while a list is rebuilt
+  // The lists of the build before, their storage reused: a rebuild builds
+  // into them (swapped in) and carries the springs over from the lists they
+  // replace, which then wait here for the next rebuild.
+  PairList old_pairs_, old_mesh_pairs_;
   ListScratch list_scratch_;                 // the rest of a rebuild's working storage
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
