@@ -19,7 +19,8 @@ struct Particles {
 
   void push_back(const Vec3& x_, double R_, double density, const Vec3& v_, const Vec3& w_, const Quat& q_,
                  std::uint32_t id_);
-  // Keeps particle order[k] as particle k (order may drop particles).
+  // Keeps particle order[k] as particle k: order is either ascending (it
+  // drops the particles not in it) or a permutation of all of them.
   void permute(const std::vector<std::uint32_t>& order);
 
   double mass(std::size_t i) const { return 1.0 / inv_m[i]; }
