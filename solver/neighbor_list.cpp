@@ -195,10 +195,10 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
   for (const auto& h : hits) out.items[fill[h.first]++] = h.second;
 }
 
-void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
-                     double skin, PairList& out, ListScratch& scratch) {
+void build_mesh_list(const CellBins& element_bins, const std::vector<std::uint32_t>& cell_of, const Particles& p,
+                     const Mesh& mesh, double skin, PairList& out, ListScratch& scratch) {
   build_rows(p.size(), out, scratch, [&](std::size_t i, auto&& emit) {
-    const std::int64_t c = grid.index(p.x[i]);
+    const std::uint32_t c = cell_of[i];
     for (std::uint32_t k = element_bins.start[c]; k < element_bins.start[c + 1]; ++k) {
       const std::uint32_t e = element_bins.items[k];
       const Element& el = mesh.elements[e];

@@ -60,8 +60,10 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
 void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out);
 
 // Particle-element candidates: elements with dist(x_i, e) < R_i + R_e + skin.
-void build_mesh_list(const CellGrid& grid, const CellBins& element_bins, const Particles& p, const Mesh& mesh,
-                     double skin, PairList& out, ListScratch& scratch);
+// cell_of[i] is particle i's cell in the grid of element_bins (what
+// CellBins::build leaves in scratch.cell_of, binning p.x on that grid).
+void build_mesh_list(const CellBins& element_bins, const std::vector<std::uint32_t>& cell_of, const Particles& p,
+                     const Mesh& mesh, double skin, PairList& out, ListScratch& scratch);
 
 // Sets the springs of fresh: those of pairs present in both lists are copied,
 // the others are zero. old_index maps a particle's

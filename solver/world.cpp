@@ -207,7 +207,7 @@ void World::rebuild(bool sort) {
   if (cfg_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(grid_, mesh_, r_max, cfg_.skin, element_bins_);
     std::swap(mesh_pairs_, old_mesh_pairs_);
-    build_mesh_list(grid_, element_bins_, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
+    build_mesh_list(element_bins_, list_scratch_.cell_of, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
     mesh_pairs_.size_history(cfg_.effects);
     carry_history(old_mesh_pairs_, mesh_pairs_, old_index, false);
     mesh_built_ = mesh_.elements;
@@ -238,17 +238,29 @@ void World::build_blocks() {
   cross_start_.assign(blocks + 1, 0);
   std::vector<std::uint32_t>& target = list_scratch_.target;
   std::vector<std::uint32_t> last_read(blocks);
-  target.clear();
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t hi = std::min(n, (b + 1) * B);
-    std::size_t j_max = b * B;
-    for (std::size_t i = b * B; i < hi; ++i)
-      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-        j_max = std::max<std::size_t>(j_max, pairs_.other[k]);
-        if (pairs_.other[k] >= hi) target.push_back(pairs_.other[k]);
-      }
-    cross_start_[b + 1] = static_cast<std::uint32_t>(target.size());
-    last_read[b] = static_cast<std::uint32_t>(j_max / B);
+  // Per block its partners beyond it (counted, then listed in block order)
+  // and the last block it reads.
+  const std::uint32_t* const start = pairs_.start.data();
+  const std::uint32_t* const other = pairs_.other.data();
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    std::uint32_t j_max = std::uint32_t(lo), cross = 0;
+    for (std::uint32_t k = start[lo]; k < start[hi]; ++k) {
+      j_max = std::max(j_max, other[k]);
+      cross += other[k] >= hi;
+    }
+    cross_start_[std::size_t(b) + 1] = cross;
+    last_read[std::size_t(b)] = static_cast<std::uint32_t>(j_max / B);
+  }
+  for (std::size_t b = 0; b < blocks; ++b) cross_start_[b + 1] += cross_start_[b];
+  target.resize(cross_start_[blocks]);
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+  for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
+    const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    std::uint32_t to = cross_start_[std::size_t(b)];
+    for (std::uint32_t k = start[lo]; k < start[hi]; ++k)
+      if (other[k] >= hi) target[to++] = other[k];
   }
   block_readers_.set(std::move(last_read));
   // Places are grouped by receiving particle, ascending, each particle's in
