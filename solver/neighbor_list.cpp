@@ -4,6 +4,9 @@
 #include <cmath>
 #include <utility>
 
+#include <omp.h>
+
+#include "block_queue.hpp"
 #include "effects.hpp"
 
 namespace tinydem {
@@ -43,6 +46,18 @@ namespace {
 
 constexpr std::size_t kChunk = 1024;  // rows per chunk: the unit of work of the list builds
 
+// body(c) for every chunk c of rows in [0, chunks), in parallel when asked.
+// Each thread starts on its own run of chunks, as it does on the step's
+// blocks (BlockQueue), so that it first reads the rows it stepped, and
+// then helps with the others' runs.
+template <class Body>
+void for_each_chunk(std::size_t chunks, bool parallel, Body body) {
+  BlockQueue queue;
+  queue.reset(chunks, parallel ? std::size_t(std::max(1, omp_get_max_threads())) : 1);
+#pragma omp parallel if (parallel)
+  for (std::size_t c; queue.next(std::size_t(omp_get_thread_num()), c);) body(c);
+}
+
 // scratch.rows and .foreign: one empty buffer per chunk, their storage kept.
 std::size_t clear_chunks(std::size_t n, ListScratch& scratch) {
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
@@ -60,11 +75,10 @@ void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandi
   const std::size_t chunks = clear_chunks(n, scratch);
   std::vector<std::vector<std::uint32_t>>& found = scratch.rows;
   out.start.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1) if (n > kParallelMin)
-  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+  for_each_chunk(chunks, n > kParallelMin, [&](std::size_t c) {
     std::vector<std::uint32_t> buffer;  // on this thread's stack: see build_pair_list
     buffer.swap(found[c]);
-    const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
+    const std::size_t lo = c * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = buffer.size();
       candidates(i, [&](std::uint32_t j) { buffer.push_back(j); });
@@ -72,7 +86,7 @@ void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandi
       out.start[i + 1] = static_cast<std::uint32_t>(buffer.size() - first);
     }
     buffer.swap(found[c]);
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.other.resize(out.start[n]);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -96,8 +110,7 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
   const std::size_t chunks = clear_chunks(n, scratch);
   std::vector<std::uint32_t>& own_count = scratch.counts;
   own_count.resize(n);
-#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
-  for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
+  for_each_chunk(chunks, std::int64_t(n) > kParallelMin, [&](std::size_t c) {
     // The chunk's rows in order, and its (row j, partner i) with j < i. They
     // are filled through vectors on this thread's stack, their storage
     // borrowed from the scratch: the scratch's vectors lie side by side, and
@@ -105,9 +118,9 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
     // (with two threads this build took as long as with one).
     std::vector<std::uint32_t> own;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> foreign;
-    own.swap(scratch.rows[std::size_t(c)]);
-    foreign.swap(scratch.foreign[std::size_t(c)]);
-    const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(n, lo + kChunk);
+    own.swap(scratch.rows[c]);
+    foreign.swap(scratch.foreign[c]);
+    const std::size_t lo = c * kChunk, hi = std::min(n, lo + kChunk);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = own.size();
       const Vec3 x_i = p.x[i];
@@ -140,9 +153,9 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
       own_count[i] = std::uint32_t(own.size() - first);
     }
-    own.swap(scratch.rows[std::size_t(c)]);
-    foreign.swap(scratch.foreign[std::size_t(c)]);
-  }
+    own.swap(scratch.rows[c]);
+    foreign.swap(scratch.foreign[c]);
+  });
   // Row i: its own pairs, then the foreign ones (in chunk order), then sorted.
   out.start.assign(n + 1, 0);
   for (std::size_t c = 0; c < chunks; ++c)
@@ -215,28 +228,29 @@ void carry_history(const PairList& old, PairList& fresh, const std::vector<std::
   const bool r = !fresh.u_r.empty() && !old.u_r.empty();
   const bool t = !fresh.u_t.empty() && !old.u_t.empty();
   const std::size_t n = fresh.rows();
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    const std::uint32_t oi = old_index[i];
-    for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
-      fresh.erase_history(k);
-      if (oi == kNoIndex || (!s && !r && !t)) continue;
-      std::uint32_t row = oi, key = fresh.other[k];
-      if (symmetric) {
-        key = old_index[key];
-        if (key == kNoIndex) continue;
-        if (key < row) std::swap(key, row);
+  for_each_chunk((n + kChunk - 1) / kChunk, n > kParallelMin, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      const std::uint32_t oi = old_index[i];
+      for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
+        fresh.erase_history(k);
+        if (oi == kNoIndex || (!s && !r && !t)) continue;
+        std::uint32_t row = oi, key = fresh.other[k];
+        if (symmetric) {
+          key = old_index[key];
+          if (key == kNoIndex) continue;
+          if (key < row) std::swap(key, row);
+        }
+        if (row >= old.rows()) continue;
+        const auto first = old.other.begin() + old.start[row], last = old.other.begin() + old.start[row + 1];
+        const auto it = std::lower_bound(first, last, key);
+        if (it == last || *it != key) continue;
+        const std::size_t ko = std::size_t(it - old.other.begin());
+        if (s) fresh.u_s[k] = old.u_s[ko];
+        if (r) fresh.u_r[k] = old.u_r[ko];
+        if (t) fresh.u_t[k] = old.u_t[ko];
       }
-      if (row >= old.rows()) continue;
-      const auto first = old.other.begin() + old.start[row], last = old.other.begin() + old.start[row + 1];
-      const auto it = std::lower_bound(first, last, key);
-      if (it == last || *it != key) continue;
-      const std::size_t ko = std::size_t(it - old.other.begin());
-      if (s) fresh.u_s[k] = old.u_s[ko];
-      if (r) fresh.u_r[k] = old.u_r[ko];
-      if (t) fresh.u_t[k] = old.u_t[ko];
     }
-  }
+  });
 }
 
 }  // namespace tinydem
