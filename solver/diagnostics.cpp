@@ -76,7 +76,7 @@ std::size_t list_bytes(const PairList& l) {
   return bytes(l.start) + bytes(l.other);
 }
 std::size_t spring_bytes(const PairList& l) { return bytes(l.u_s) + bytes(l.u_r) + bytes(l.u_t); }
-std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items); }
+std::size_t bin_bytes(const CellBins& b) { return bytes(b.start) + bytes(b.items) + bytes(b.cell_of); }
 }  // namespace
 
 World::Memory World::memory() const {

@@ -19,7 +19,7 @@ void PairList::size_history(unsigned effects) {
 }
 
 std::size_t ListScratch::bytes() const {
-  std::size_t b = (cell_of.capacity() + fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
+  std::size_t b = (fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
                   sizeof(std::uint32_t);
   for (const auto& r : rows) b += r.capacity() * sizeof(std::uint32_t);
   for (const auto& f : foreign) b += f.capacity() * sizeof(f[0]);
@@ -30,7 +30,6 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x, ListScrat
   const std::size_t cells = static_cast<std::size_t>(grid.count());
   start.assign(cells + 1, 0);
   const std::int64_t n = std::int64_t(x.size());
-  std::vector<std::uint32_t>& cell_of = scratch.cell_of;
   cell_of.resize(x.size());
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) cell_of[i] = static_cast<std::uint32_t>(grid.index(x[i]));
@@ -58,9 +57,11 @@ void for_each_chunk(std::size_t chunks, bool parallel, Body body) {
   for (std::size_t c; queue.next(std::size_t(omp_get_thread_num()), c);) body(c);
 }
 
+std::size_t chunks_of(std::size_t rows) { return (rows + kChunk - 1) / kChunk; }
+
 // scratch.rows and .foreign: one empty buffer per chunk, their storage kept.
 std::size_t clear_chunks(std::size_t n, ListScratch& scratch) {
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const std::size_t chunks = chunks_of(n);
   if (scratch.rows.size() < chunks) scratch.rows.resize(chunks);
   if (scratch.foreign.size() < chunks) scratch.foreign.resize(chunks);
   for (std::size_t c = 0; c < chunks; ++c) scratch.rows[c].clear(), scratch.foreign[c].clear();
@@ -208,10 +209,10 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
   for (const auto& h : hits) out.items[fill[h.first]++] = h.second;
 }
 
-void build_mesh_list(const CellBins& element_bins, const std::vector<std::uint32_t>& cell_of, const Particles& p,
+void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins, const Particles& p,
                      const Mesh& mesh, double skin, PairList& out, ListScratch& scratch) {
   build_rows(p.size(), out, scratch, [&](std::size_t i, auto&& emit) {
-    const std::uint32_t c = cell_of[i];
+    const std::uint32_t c = particle_bins.cell_of[i];
     for (std::uint32_t k = element_bins.start[c]; k < element_bins.start[c + 1]; ++k) {
       const std::uint32_t e = element_bins.items[k];
       const Element& el = mesh.elements[e];
@@ -228,7 +229,7 @@ void carry_history(const PairList& old, PairList& fresh, const std::vector<std::
   const bool r = !fresh.u_r.empty() && !old.u_r.empty();
   const bool t = !fresh.u_t.empty() && !old.u_t.empty();
   const std::size_t n = fresh.rows();
-  for_each_chunk((n + kChunk - 1) / kChunk, n > kParallelMin, [&](std::size_t c) {
+  for_each_chunk(chunks_of(n), n > kParallelMin, [&](std::size_t c) {
     for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
       const std::uint32_t oi = old_index[i];
       for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {

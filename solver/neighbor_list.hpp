@@ -38,7 +38,7 @@ struct PairList {
 // then allocates nothing per rebuild. Fresh pages cost a kernel fault each
 // (3.5% of a 100,000-sphere settling run's perf samples without it).
 struct ListScratch {
-  std::vector<std::uint32_t> cell_of, fill, counts, index, target;
+  std::vector<std::uint32_t> fill, counts, index, target;
   std::vector<std::vector<std::uint32_t>> rows;                                   // one per chunk of rows
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> foreign;  // one per chunk of rows
   std::size_t bytes() const;
@@ -48,6 +48,7 @@ struct ListScratch {
 // particle indices ascending.
 struct CellBins {
   std::vector<std::uint32_t> start, items;
+  std::vector<std::uint32_t> cell_of;  // by build: each point's cell (bins of elements leave it empty)
   void build(const CellGrid& grid, const std::vector<Vec3>& x, ListScratch& scratch);
 };
 
@@ -60,9 +61,8 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
 void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out);
 
 // Particle-element candidates: elements with dist(x_i, e) < R_i + R_e + skin.
-// cell_of[i] is particle i's cell in the grid of element_bins (what
-// CellBins::build leaves in scratch.cell_of, binning p.x on that grid).
-void build_mesh_list(const CellBins& element_bins, const std::vector<std::uint32_t>& cell_of, const Particles& p,
+// particle_bins: p.x binned (CellBins::build) on the grid of element_bins.
+void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins, const Particles& p,
                      const Mesh& mesh, double skin, PairList& out, ListScratch& scratch);
 
 // Sets the springs of fresh: those of pairs present in both lists are copied,

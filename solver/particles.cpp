@@ -25,37 +25,28 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
 // each kept particle down; a permutation is followed cycle by cycle.
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
-  auto move = [&](std::size_t to, std::size_t from) {
-    x[to] = x[from], v[to] = v[from], w[to] = w[from], q[to] = q[from];
-    R[to] = R[from], inv_m[to] = inv_m[from], inv_I[to] = inv_I[from], id[to] = id[from];
-  };
-  if (n < size()) {
-    for (std::size_t k = 0; k < n; ++k) {
-      assert(order[k] >= k && (k == 0 || order[k] > order[k - 1]));
-      move(k, order[k]);
-    }
-  } else {
-    std::vector<bool> placed(n, false);
-    for (std::size_t start = 0; start < n; ++start) {
-      if (placed[start] || order[start] == start) continue;
-      const Vec3 x0 = x[start], v0 = v[start], w0 = w[start];
-      const Quat q0 = q[start];
-      const double R0 = R[start], inv_m0 = inv_m[start], inv_I0 = inv_I[start];
-      const std::uint32_t id0 = id[start];
-      std::size_t k = start;
-      for (; order[k] != start; k = order[k]) {
-        move(k, order[k]);
-        placed[k] = true;
+  const bool compaction = n < size();
+  std::vector<bool> placed;
+  auto apply = [&](auto& a) {
+    if (compaction) {
+      for (std::size_t k = 0; k < n; ++k) {
+        assert(order[k] >= k && (k == 0 || order[k] > order[k - 1]));
+        a[k] = a[order[k]];
       }
-      x[k] = x0, v[k] = v0, w[k] = w0, q[k] = q0, R[k] = R0, inv_m[k] = inv_m0, inv_I[k] = inv_I0, id[k] = id0;
-      placed[k] = true;
+    } else {
+      placed.assign(n, false);
+      for (std::size_t start = 0; start < n; ++start) {
+        if (placed[start]) continue;
+        const auto first = a[start];
+        std::size_t k = start;
+        for (; order[k] != start; k = order[k]) a[k] = a[order[k]], placed[k] = true;
+        a[k] = first, placed[k] = true;
+      }
     }
-  }
-  x.resize(n), v.resize(n), w.resize(n), q.resize(n), R.resize(n), inv_m.resize(n), inv_I.resize(n), id.resize(n);
-  if (x.capacity() - n > n / 4) {  // once, after the growth of push_back, or after a large compaction
-    x.shrink_to_fit(), v.shrink_to_fit(), w.shrink_to_fit(), q.shrink_to_fit(), R.shrink_to_fit();
-    inv_m.shrink_to_fit(), inv_I.shrink_to_fit(), id.shrink_to_fit();
-  }
+    a.resize(n);
+    if (a.capacity() - n > n / 4) a.shrink_to_fit();  // once, after push_back's growth or a large compaction
+  };
+  apply(x), apply(v), apply(w), apply(q), apply(R), apply(inv_m), apply(inv_I), apply(id);
 }
 
 std::uint64_t state_hash(const Particles& p, bool with_q) {

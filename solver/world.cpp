@@ -207,7 +207,7 @@ void World::rebuild(bool sort) {
   if (cfg_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(grid_, mesh_, r_max, cfg_.skin, element_bins_);
     std::swap(mesh_pairs_, old_mesh_pairs_);
-    build_mesh_list(element_bins_, list_scratch_.cell_of, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
+    build_mesh_list(element_bins_, bins_, p_, mesh_, cfg_.skin, mesh_pairs_, list_scratch_);
     mesh_pairs_.size_history(cfg_.effects);
     carry_history(old_mesh_pairs_, mesh_pairs_, old_index, false);
     mesh_built_ = mesh_.elements;
