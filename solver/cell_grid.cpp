@@ -1,8 +1,11 @@
 #include "cell_grid.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <utility>
+
+#include "parallel.hpp"
 
 namespace tinydem {
 
@@ -23,19 +26,46 @@ CellGrid CellGrid::make(const Box& domain, double min_edge, std::int64_t max_cel
   return g;
 }
 
-std::vector<std::uint32_t> tile_order(const CellGrid& grid, const std::vector<Vec3>& x) {
+int index_bits(std::size_t n) {
+  int bits = 0;
+  while (bits < 32 && (std::uint64_t(1) << bits) < n) ++bits;
+  return bits;
+}
+
+std::int64_t tile_key_cells(const CellGrid& grid) {
+  const std::int64_t tiles_x = (grid.nx + kTile - 1) / kTile, tiles_y = (grid.ny + kTile - 1) / kTile;
+  return tiles_x * tiles_y * std::int64_t(grid.nz) * kTile * kTile;
+}
+
+void tile_order(const CellGrid& grid, const std::vector<Vec3>& x, std::vector<std::uint64_t>& keys,
+                std::vector<std::uint32_t>& order) {
+  const std::int64_t n = std::int64_t(x.size());
   const std::int64_t tiles_x = (grid.nx + kTile - 1) / kTile;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
+  // Key and index packed in one word: the key above, the index below.
+  const int shift = index_bits(x.size());
+  assert(shift == 0 || std::uint64_t(tile_key_cells(grid) - 1) < (std::uint64_t(1) << (64 - shift)));
+  keys.resize(x.size());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t i = 0; i < n; ++i) {
     int cx, cy, cz;
     grid.coords(x[i], cx, cy, cz);
     const std::int64_t tile = std::int64_t(cy / kTile) * tiles_x + cx / kTile;
     const std::int64_t inside = (std::int64_t(cz) * kTile + cy % kTile) * kTile + cx % kTile;
-    keyed[i] = {std::uint64_t(tile * std::int64_t(grid.nz) * kTile * kTile + inside), std::uint32_t(i)};
+    keys[i] = std::uint64_t(tile * std::int64_t(grid.nz) * kTile * kTile + inside) << shift | std::uint64_t(i);
   }
-  std::sort(keyed.begin(), keyed.end());  // keys with indices are distinct: one order
-  std::vector<std::uint32_t> order(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) order[k] = keyed[k].second;
+  // Keys with indices are distinct: one order. After the first sort the
+  // particles are nearly in it, which std::sort goes through fast.
+  std::sort(keys.begin(), keys.end());
+  order.resize(x.size());
+  const std::uint64_t index_mask = (std::uint64_t(1) << shift) - 1;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::int64_t k = 0; k < n; ++k) order[k] = std::uint32_t(keys[k] & index_mask);
+}
+
+std::vector<std::uint32_t> tile_order(const CellGrid& grid, const std::vector<Vec3>& x) {
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> order;
+  tile_order(grid, x, keys, order);
   return order;
 }
 

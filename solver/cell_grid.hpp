@@ -46,6 +46,14 @@ struct CellGrid {
 // with the layer above goes to another block, through memory (the
 // cross-block slots of world.hpp).
 constexpr int kTile = 8;
+// keys: scratch, kept by the caller (fresh pages cost a kernel fault each).
+// Each key is the particle's place in the order above packed with its index:
+// the grid must have tile_key_cells(grid) << index_bits(x.size()) < 2^64.
+void tile_order(const CellGrid& grid, const std::vector<Vec3>& x, std::vector<std::uint64_t>& keys,
+                std::vector<std::uint32_t>& order);
 std::vector<std::uint32_t> tile_order(const CellGrid& grid, const std::vector<Vec3>& x);
+// The places tile_order numbers: the grid's cells with each column of tiles padded to kTile x kTile.
+std::int64_t tile_key_cells(const CellGrid& grid);
+int index_bits(std::size_t n);  // bits that index n items
 
 }  // namespace tinydem

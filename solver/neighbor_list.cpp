@@ -20,7 +20,8 @@ void PairList::size_history(unsigned effects) {
 
 std::size_t ListScratch::bytes() const {
   std::size_t b = (fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
-                  sizeof(std::uint32_t);
+                  sizeof(std::uint32_t) +
+                  keys.capacity() * sizeof(std::uint64_t);
   for (const auto& r : rows) b += r.capacity() * sizeof(std::uint32_t);
   for (const auto& f : foreign) b += f.capacity() * sizeof(f[0]);
   return b;

@@ -8,14 +8,12 @@
 
 #include "cell_grid.hpp"
 #include "mesh.hpp"
+#include "parallel.hpp"
 #include "particles.hpp"
 
 namespace tinydem {
 
 constexpr std::uint32_t kNoIndex = 0xffffffffu;
-// Loops over fewer particles than this run on one thread: waking a team
-// costs more than it saves. Results do not depend on it.
-constexpr std::int64_t kParallelMin = 2048;
 
 struct PairList {
   std::vector<std::uint32_t> start{0};  // size N + 1
@@ -39,6 +37,7 @@ struct PairList {
 // (3.5% of a 100,000-sphere settling run's perf samples without it).
 struct ListScratch {
   std::vector<std::uint32_t> fill, counts, index, target;
+  std::vector<std::uint64_t> keys;  // the sort's (tile_order)
   std::vector<std::vector<std::uint32_t>> rows;                                   // one per chunk of rows
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> foreign;  // one per chunk of rows
   std::size_t bytes() const;

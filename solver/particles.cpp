@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "parallel.hpp"
+
 namespace tinydem {
 
 double sphere_mass(double density, double R) { return 4.0 / 3.0 * M_PI * density * R * R * R; }
@@ -26,8 +28,8 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   const bool compaction = n < size();
-  std::vector<bool> placed;
   auto apply = [&](auto& a) {
+    std::vector<bool> placed;
     if (compaction) {
       for (std::size_t k = 0; k < n; ++k) {
         assert(order[k] >= k && (k == 0 || order[k] > order[k - 1]));
@@ -46,7 +48,18 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     a.resize(n);
     if (a.capacity() - n > n / 4) a.shrink_to_fit();  // once, after push_back's growth or a large compaction
   };
-  apply(x), apply(v), apply(w), apply(q), apply(R), apply(inv_m), apply(inv_I), apply(id);
+  // The arrays are independent: each is moved by one thread, the largest first.
+#pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
+  for (int a = 0; a < 8; ++a) switch (a) {
+      case 0: apply(q); break;
+      case 1: apply(x); break;
+      case 2: apply(v); break;
+      case 3: apply(w); break;
+      case 4: apply(R); break;
+      case 5: apply(inv_m); break;
+      case 6: apply(inv_I); break;
+      default: apply(id); break;
+    }
 }
 
 std::uint64_t state_hash(const Particles& p, bool with_q) {

@@ -178,12 +178,19 @@ void World::rebuild(bool sort) {
   }
   pending_order_.clear();
   if (sort && n > 0) {
-    // Order by a grid of edge 2 r_max, which does not depend on the skin.
-    const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, std::max<std::int64_t>(1 << 16, 8 * n));
-    const std::vector<std::uint32_t> order = tile_order(sort_grid, p_.x);
+    // Order by a grid of edge 2 r_max, which does not depend on the skin
+    // (capped so that its keys fit tile_order's words, which bites beyond 60 million particles).
+    const std::int64_t cells = std::min<std::int64_t>(std::max<std::int64_t>(1 << 16, 8 * n),
+                                                      (std::int64_t(1) << (62 - index_bits(n))) / (kTile * kTile * 4));
+    const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, cells);
+    // target and counts are free until the lists are built
+    std::vector<std::uint32_t>& order = list_scratch_.target;
+    tile_order(sort_grid, p_.x, list_scratch_.keys, order);
     p_.permute(order);
-    std::vector<std::uint32_t> mapped(n);
-    for (std::size_t k = 0; k < n; ++k) mapped[k] = old_index[order[k]];
+    std::vector<std::uint32_t>& mapped = list_scratch_.counts;
+    mapped.resize(n);
+#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
+    for (std::int64_t k = 0; k < std::int64_t(n); ++k) mapped[k] = old_index[order[k]];
     old_index.swap(mapped);
     last_sort_ = step_count_;
   }
@@ -308,7 +315,9 @@ void World::build_blocks() {
 // then skips (its gap larger than moved()) has only empty springs, and its
 // forces are zero, as they would be if it were visited.
 void World::mesh_row_gaps() {
-  for (std::size_t r = 0; r < mesh_rows_.size(); ++r) {
+  const std::int64_t rows = std::int64_t(mesh_rows_.size());
+#pragma omp parallel for schedule(static) if (rows > kParallelMin)
+  for (std::int64_t r = 0; r < rows; ++r) {
     const std::size_t i = mesh_rows_[r];
     double gap = kInf;
     for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
