@@ -21,7 +21,7 @@ struct BedSpec {
   unsigned effects = kRotation | kSliding | kRolling | kMesh;  // those of scenes/pour.toml
   double viscosity = 0;      // Pa s (drag, with kDrag)
   double skin = 0;           // m; 0 = the solver's default
-  int block_size = 512, sort_interval = 1000;  // WorldConfig defaults
+  int block_size = 0, sort_interval = 1000;  // WorldConfig defaults (block size 0: block_size_for(n))
   std::uint64_t seed = 5;
   bool keep_world = false;   // BedResult::world holds the final world
 };

@@ -50,6 +50,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
   bed.keep_world = true;
   const int check_steps = o.quick ? 200 : 400;
   Sweep sw{"dials", "sort interval and block size", {}, {}};
+  const int default_block = block_size_for(std::size_t(bed.n));  // what block_size 0 gives this bed
   for (std::size_t k = 0; k < rows->size(); ++k) {
     BedSpec spec = bed;
     const Row& row = (*rows)[k];
@@ -82,7 +83,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
                          }});
     }
   }
-  sw.finish = [rows, defaults, check_steps](Output& out) {
+  sw.finish = [rows, defaults, default_block, check_steps](Output& out) {
     Table t{"dials",
             {"dial", "value", "is_default", "cpu_s", "same_bits_as_default", "largest_position_difference_over_rmin",
              "check_steps", "check_wall_s_1_thread", "check_wall_s_2_threads", "check_contacts", "same_bits_1_and_2_threads"},
@@ -97,7 +98,7 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
     };
     std::vector<Listed> listed;
     for (const std::string dial : {"sort_interval", "block_size"}) {
-      std::vector<Listed> these{{&base, dial, dial == "sort_interval" ? defaults.sort_interval : defaults.block_size}};
+      std::vector<Listed> these{{&base, dial, dial == "sort_interval" ? defaults.sort_interval : default_block}};
       for (const Row& row : *rows)
         if (row.dial == dial) these.push_back({&row, dial, row.value});
       std::sort(these.begin(), these.end(), [](const Listed& a, const Listed& b) { return a.value < b.value; });
@@ -135,13 +136,13 @@ Sweep dials_sweep(const Options& o, const Rates& rates) {
     char base_line[300];
     std::snprintf(base_line, sizeof base_line,
                   "%.6g with lines dashtype 3 linecolor rgb 'gray40' title 'defaults (sort %d, block %d), 1 thread'",
-                  base.seconds, defaults.sort_interval, defaults.block_size);
+                  base.seconds, defaults.sort_interval, default_block);
     plot(out, "dials",
          "set title 'Sort interval and force block size: cost of 0.15 s of a settling bed (one thread)'\n"
          "set logscale x\nset xlabel 'sort interval (steps) or block size (particles)'\n"
          "set ylabel 'CPU time of the run (s, one thread = wall time when idle)'\nset yrange [0:*]\n" +
              default_marker(defaults.sort_interval, "default sort interval") +
-             default_marker(defaults.block_size, "default block size", 0.9) + "plot " + series("sort_interval", "sort interval", 4) +
+             default_marker(default_block, "default block size", 0.9) + "plot " + series("sort_interval", "sort interval", 4) +
              ", \\\n     " + series("block_size", "block size", 8) + ", \\\n     " + std::string(base_line) + "\n");
   };
   return sw;

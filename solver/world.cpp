@@ -238,9 +238,16 @@ void World::rebuild(bool sort) {
   ++rebuilds_;
 }
 
+int block_size_for(std::size_t particles) {
+  int B = 512;
+  while (B < 2048 && std::size_t(2 * B) * 64 <= particles) B *= 2;
+  return B;
+}
+
 void World::build_blocks() {
   const std::size_t n = p_.size();
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  block_size_ = std::size_t(cfg_.block_size > 0 ? cfg_.block_size : block_size_for(n));
+  const std::size_t B = block_size_;
   const std::size_t blocks = (n + B - 1) / B;
   cross_start_.assign(blocks + 1, 0);
   std::vector<std::uint32_t>& target = list_scratch_.target;

@@ -30,7 +30,9 @@ struct WorldConfig {
   Box domain;                   // particles that leave it are removed
   double skin = 0;              // m; 0 = 0.25 of the smallest radius
   double radius_min = 0, radius_max = 0;  // radii to expect (spawns); 0 = from the particles
-  int block_size = 512;         // particles per force block; fixed, so results do not depend on threads
+  // Particles per force block; 0 = block_size_for(the particle count). Set
+  // by the count, never by the threads, so results do not depend on threads.
+  int block_size = 0;
   int sort_interval = 1000;     // steps between reorderings by cell
   // A step over fewer particles runs on one thread: a team of threads that
   // meets every step costs more than it saves there, and far more when
@@ -57,6 +59,16 @@ struct Energies {
   double max_overlap_ratio = 0;  // largest delta / R of the smaller body
   double total() const { return kinetic + rotational + potential + elastic; }
 };
+
+// The default force block: 512 particles, and from 65,536 particles on
+// n / 64 rounded down to a power of two, at most 2048, so that a block
+// holds more layers of its tile column (fewer pairs cross a block border)
+// while a 2-core step still has some 50 blocks per thread to share out.
+// bench/ab.sh on bench_settle, medians of 3 (session 13): at 100,000 spheres
+// 1024 against 512 gave +3.8% / +2.5% (settling / bed) on one thread and
+// +2.1% / +2.1% on two (+3.4% / +3.7% without orientation), 2048 the same
+// as 1024; at 10,000, 1024 lost 3-5% on two threads and 256 lost 23% on one.
+int block_size_for(std::size_t particles);
 
 class World {
  public:
@@ -216,6 +228,7 @@ class World {
   std::vector<std::uint32_t> block_place_;    // per block, the first place its particles receive
   std::vector<Vec3> cross_F_, cross_T_;
   BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
+  std::size_t block_size_ = 512;  // particles per block of the lists in use (build_blocks)
   // Force and torque of each particle in the step (step scratch). step_batched
   // uses them only for blocks that are integrated later, by another thread.
   std::vector<Vec3> f_, t_;

@@ -25,7 +25,7 @@ namespace tinydem {
 template <class Fx>
 void World::compute_forces() {
   const std::size_t n = p_.size();
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t B = block_size_;
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   const double dt = cfg_.dt;
   const Vec3 fallback_n{0, 0, 1};
@@ -94,7 +94,7 @@ void World::compute_forces() {
 template <class Fx>
 void World::step_batched() {
   const std::size_t n = p_.size();
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t B = block_size_;
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   const double dt = cfg_.dt;
   BlockReaders& readers = block_readers_;
@@ -353,7 +353,7 @@ void World::integrate_block_number(std::size_t b, Vec3* f, Vec3* t) {
 // arrays, the rotation (with orientation) kLanes particles at a time.
 template <class Fx, bool kOrientation>
 void World::integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally) {
-  const std::size_t B = static_cast<std::size_t>(std::max(1, cfg_.block_size));
+  const std::size_t B = block_size_;
   const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
   const double dt = cfg_.dt;
   add_cross_reactions<Fx>(block_place_[b], block_place_[b + 1], f, t);
