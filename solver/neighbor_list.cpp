@@ -112,6 +112,11 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
   const std::size_t chunks = clear_chunks(n, scratch);
   std::vector<std::uint32_t>& own_count = scratch.counts;
   own_count.resize(n);
+  // R_j + skin for the largest R_j the grid's edge (>= 2 r_max + skin)
+  // allows, and a margin for the roundings of the cell coordinates.
+  const double extent = std::max({std::fabs(grid.domain.lo.x), std::fabs(grid.domain.lo.y), std::fabs(grid.domain.lo.z),
+                                  std::fabs(grid.domain.hi.x), std::fabs(grid.domain.hi.y), std::fabs(grid.domain.hi.z)});
+  const double partner_reach = 0.5 * (grid.edge + skin) + 1e-12 * (extent + grid.edge);
   for_each_chunk(chunks, std::int64_t(n) > kParallelMin, [&](std::size_t c) {
     // The chunk's rows in order, and its (row j, partner i) with j < i. They
     // are filled through vectors on this thread's stack, their storage
@@ -147,11 +152,18 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       const std::int64_t cell = grid.index(cx, cy, cz);
       for (std::uint32_t k = bins.start[cell]; k < bins.start[cell + 1]; ++k)
         if (bins.items[k] > me) test(bins.items[k]);  // i's own cell: the partners above i only
-      const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, grid.nx - 1);
-      const int y_lo = std::max(cy - 1, 0), y_hi = std::min(cy + 1, grid.ny - 1);
-      if (cx + 1 < grid.nx) run(cx + 1, cx + 1, cy, cz);
-      if (cy + 1 < grid.ny) run(x_lo, x_hi, cy + 1, cz);
-      if (cz + 1 < grid.nz)
+      // A neighbour cell farther along an axis than i's reach (with the
+      // largest partner the grid allows) holds no partner: a small sphere
+      // in a grid sized for large ones passes over it.
+      const double reach = R_i + partner_reach;
+      const Vec3 inside = x_i - grid.domain.lo - grid.edge * Vec3{double(cx), double(cy), double(cz)};
+      const int x_lo = std::max(cx - int(inside.x < reach), 0);
+      const int x_hi = std::min(cx + int(grid.edge - inside.x < reach), grid.nx - 1);
+      const int y_lo = std::max(cy - int(inside.y < reach), 0);
+      const int y_hi = std::min(cy + int(grid.edge - inside.y < reach), grid.ny - 1);
+      if (x_hi > cx) run(cx + 1, cx + 1, cy, cz);
+      if (y_hi > cy) run(x_lo, x_hi, cy + 1, cz);
+      if (cz + 1 < grid.nz && grid.edge - inside.z < reach)
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
       own_count[i] = std::uint32_t(own.size() - first);
     }

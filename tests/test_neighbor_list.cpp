@@ -71,6 +71,11 @@ TEST_CASE("the half-stencil pair list holds every pair within reach, once, rows 
     const Particles p = scatter(600, flat, 0.002, 0.004, 2);
     check_against_all_pairs(p, flat, 2 * 0.004 + 0.002, 0.002, scratch);
   }
+  SECTION("small spheres in cells sized for large ones pass over far cells, none with a partner") {
+    const Particles p = scatter(2500, domain, 0.0005, 0.006, 5);
+    check_against_all_pairs(p, domain, 2 * 0.006 + 0.001, 0.001, scratch);
+    check_against_all_pairs(p, domain, 0.03, 0.001, scratch);  // cells wider than the largest reach
+  }
   SECTION("more particles than one chunk of rows, many per cell") {
     const Particles p = scatter(3000, domain, 0.003, 0.003, 3);
     check_against_all_pairs(p, domain, 2 * 0.003 + 0.0005, 0.0005, scratch);
