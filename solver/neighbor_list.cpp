@@ -128,14 +128,21 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
     own.swap(scratch.rows[c]);
     foreign.swap(scratch.foreign[c]);
     const std::size_t lo = c * kChunk, hi = std::min(n, lo + kChunk);
+    // Plain copies: through p and bins every load would be redone after each
+    // push_back (its reallocation path is a call that could change them).
+    const Vec3* const X = p.x.data();
+    const double* const Rs = p.R.data();
+    const std::uint32_t* const items = bins.items.data();
+    const std::uint32_t* const cell_start = bins.start.data();
+    const double skin_ = skin;
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t first = own.size();
-      const Vec3 x_i = p.x[i];
-      const double R_i = p.R[i];
+      const Vec3 x_i = X[i];
+      const double R_i = Rs[i];
       const std::uint32_t me = std::uint32_t(i);
-      auto test = [&](std::uint32_t j) {
-        const double reach = R_i + p.R[j] + skin;
-        if (norm2(x_i - p.x[j]) < reach * reach) {
+      auto test = [&own, &foreign, X, Rs, x_i, R_i, skin_, me](std::uint32_t j) {
+        const double reach = R_i + Rs[j] + skin_;
+        if (norm2(x_i - X[j]) < reach * reach) {
           if (j > me)
             own.push_back(j);
           else
@@ -144,14 +151,14 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       };
       // the cells x_lo..x_hi of row (y, z) are consecutive in the bins
       auto run = [&](int x_lo, int x_hi, int y, int z) {
-        const std::uint32_t from = bins.start[grid.index(x_lo, y, z)], to = bins.start[grid.index(x_hi, y, z) + 1];
-        for (std::uint32_t k = from; k < to; ++k) test(bins.items[k]);
+        const std::uint32_t from = cell_start[grid.index(x_lo, y, z)], to = cell_start[grid.index(x_hi, y, z) + 1];
+        for (std::uint32_t k = from; k < to; ++k) test(items[k]);
       };
       int cx, cy, cz;
       grid.coords(x_i, cx, cy, cz);
       const std::int64_t cell = grid.index(cx, cy, cz);
-      for (std::uint32_t k = bins.start[cell]; k < bins.start[cell + 1]; ++k)
-        if (bins.items[k] > me) test(bins.items[k]);  // i's own cell: the partners above i only
+      for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k)
+        if (items[k] > me) test(items[k]);  // i's own cell: the partners above i only
       // A neighbour cell farther along an axis than i's reach (with the
       // largest partner the grid allows) holds no partner: a small sphere
       // in a grid sized for large ones passes over it.
