@@ -26,15 +26,21 @@ CellGrid CellGrid::make(const Box& domain, double min_edge, std::int64_t max_cel
   return g;
 }
 
-int index_bits(std::size_t n) {
+namespace {
+
+int index_bits(std::size_t n) {  // bits that index n items
   int bits = 0;
   while (bits < 32 && (std::uint64_t(1) << bits) < n) ++bits;
   return bits;
 }
 
-std::int64_t tile_key_cells(const CellGrid& grid) {
-  const std::int64_t tiles_x = (grid.nx + kTile - 1) / kTile, tiles_y = (grid.ny + kTile - 1) / kTile;
-  return tiles_x * tiles_y * std::int64_t(grid.nz) * kTile * kTile;
+}  // namespace
+
+// The keys number the cells with each column of tiles padded to kTile x
+// kTile: at most kTile^2 = 64 places per cell (a column of one cell), kept
+// below 2^(64 - index bits) with a factor 4 to spare.
+std::int64_t tile_order_max_cells(std::size_t n) {
+  return (std::int64_t(1) << (62 - index_bits(n))) / (kTile * kTile * 4);
 }
 
 void tile_order(const CellGrid& grid, const std::vector<Vec3>& x, std::vector<std::uint64_t>& keys,
@@ -43,7 +49,7 @@ void tile_order(const CellGrid& grid, const std::vector<Vec3>& x, std::vector<st
   const std::int64_t tiles_x = (grid.nx + kTile - 1) / kTile;
   // Key and index packed in one word: the key above, the index below.
   const int shift = index_bits(x.size());
-  assert(shift == 0 || std::uint64_t(tile_key_cells(grid) - 1) < (std::uint64_t(1) << (64 - shift)));
+  assert(grid.count() <= tile_order_max_cells(x.size()));
   keys.resize(x.size());
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {

@@ -47,13 +47,14 @@ struct CellGrid {
 // cross-block slots of world.hpp).
 constexpr int kTile = 8;
 // keys: scratch, kept by the caller (fresh pages cost a kernel fault each).
-// Each key is the particle's place in the order above packed with its index:
-// the grid must have tile_key_cells(grid) << index_bits(x.size()) < 2^64.
+// Each key is the particle's place in the order above packed with its index
+// in one word, so the grid may have at most tile_order_max_cells(x.size())
+// cells.
 void tile_order(const CellGrid& grid, const std::vector<Vec3>& x, std::vector<std::uint64_t>& keys,
                 std::vector<std::uint32_t>& order);
 std::vector<std::uint32_t> tile_order(const CellGrid& grid, const std::vector<Vec3>& x);
-// The places tile_order numbers: the grid's cells with each column of tiles padded to kTile x kTile.
-std::int64_t tile_key_cells(const CellGrid& grid);
-int index_bits(std::size_t n);  // bits that index n items
+// The most cells a grid for tile_order of n points may have (2^54 / n,
+// about: it binds only beyond 60 million points at 8 cells per point).
+std::int64_t tile_order_max_cells(std::size_t n);
 
 }  // namespace tinydem

@@ -114,9 +114,7 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
   own_count.resize(n);
   // R_j + skin for the largest R_j the grid's edge (>= 2 r_max + skin)
   // allows, and a margin for the roundings of the cell coordinates.
-  const double extent = std::max({std::fabs(grid.domain.lo.x), std::fabs(grid.domain.lo.y), std::fabs(grid.domain.lo.z),
-                                  std::fabs(grid.domain.hi.x), std::fabs(grid.domain.hi.y), std::fabs(grid.domain.hi.z)});
-  const double partner_reach = 0.5 * (grid.edge + skin) + 1e-12 * (extent + grid.edge);
+  const double partner_reach = 0.5 * (grid.edge + skin) + 1e-12 * (grid.domain.extent() + grid.edge);
   for_each_chunk(chunks, std::int64_t(n) > kParallelMin, [&](std::size_t c) {
     // The chunk's rows in order, and its (row j, partner i) with j < i. They
     // are filled through vectors on this thread's stack, their storage

@@ -29,14 +29,13 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   const bool compaction = n < size();
   auto apply = [&](auto& a) {
-    std::vector<bool> placed;
     if (compaction) {
       for (std::size_t k = 0; k < n; ++k) {
         assert(order[k] >= k && (k == 0 || order[k] > order[k - 1]));
         a[k] = a[order[k]];
       }
     } else {
-      placed.assign(n, false);
+      std::vector<bool> placed(n, false);
       for (std::size_t start = 0; start < n; ++start) {
         if (placed[start]) continue;
         const auto first = a[start];

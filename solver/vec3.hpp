@@ -1,5 +1,6 @@
 // 3-vectors in double precision: the only vector type the solver uses.
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 namespace tinydem {
@@ -49,6 +50,10 @@ struct Box {
   // integrator asks this of every particle every step).
   bool contains(const Vec3& p) const {
     return (p.x >= lo.x) & (p.y >= lo.y) & (p.z >= lo.z) & (p.x <= hi.x) & (p.y <= hi.y) & (p.z <= hi.z);
+  }
+  // The largest |coordinate| of the box: the scale of the roundings of points in it.
+  double extent() const {
+    return std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z), std::fabs(hi.x), std::fabs(hi.y), std::fabs(hi.z)});
   }
 };
 

@@ -178,10 +178,8 @@ void World::rebuild(bool sort) {
   }
   pending_order_.clear();
   if (sort && n > 0) {
-    // Order by a grid of edge 2 r_max, which does not depend on the skin
-    // (capped so that its keys fit tile_order's words, which bites beyond 60 million particles).
-    const std::int64_t cells = std::min<std::int64_t>(std::max<std::int64_t>(1 << 16, 8 * n),
-                                                      (std::int64_t(1) << (62 - index_bits(n))) / (kTile * kTile * 4));
+    // Order by a grid of edge 2 r_max, which does not depend on the skin.
+    const std::int64_t cells = std::min(std::max<std::int64_t>(1 << 16, 8 * n), tile_order_max_cells(n));
     const CellGrid sort_grid = CellGrid::make(cfg_.domain, 2 * r_max, cells);
     // target and counts are free until the lists are built
     std::vector<std::uint32_t>& order = list_scratch_.target;

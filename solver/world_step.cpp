@@ -475,10 +475,7 @@ void World::finish_step(const MotionTally& tally) {
 
 double World::step_drift() const {
   const double eps = std::numeric_limits<double>::epsilon();
-  const Box& d = cfg_.domain;
-  const double extent = std::max({std::fabs(d.lo.x), std::fabs(d.lo.y), std::fabs(d.lo.z), std::fabs(d.hi.x),
-                                  std::fabs(d.hi.y), std::fabs(d.hi.z)});
-  return cfg_.dt * max_speed_ * (1 + 1e-12) + 8 * eps * extent;
+  return cfg_.dt * max_speed_ * (1 + 1e-12) + 8 * eps * cfg_.domain.extent();
 }
 
 MotionTally World::displacement_tally() const {
