@@ -41,15 +41,23 @@ struct PairSources {
 };
 
 // Fills the lanes [0, b.count) whose i, j, k, d and dist2 are set: radii,
-// inverse masses, v_i - v_j, w_i, w_j and the springs. One vector gather
-// per value and lanes, in place of a load and a store per value and lane.
-// The lanes are written and the sources only read (omp simd: they do not
-// overlap), each value component by component (a whole-Vec3 copy would
-// keep the loop scalar).
+// inverse masses, v_i - v_j, w_i, w_j and the springs, by a scalar load and
+// store per value and lane. Vectorised, the loop becomes one vector gather
+// per value and 4 or 8 lanes, and on this project's Zen 4 and 5 hosts a
+// gather costs more than its elements' loads and stores (docs/performance.md,
+// session 14): hence no vectorisation here, and no inlining into the
+// vectorised force loop, whose options differ.
+#if defined(__clang__)
+#define TINYDEM_NOT_VECTORISED
+#else
+#define TINYDEM_NOT_VECTORISED __attribute__((optimize("no-tree-vectorize")))
+#endif
 template <class Fx>
-inline void gather_lanes(PairBatch& b, const PairSources& src) {
+[[gnu::noinline]] TINYDEM_NOT_VECTORISED void gather_lanes(PairBatch& b, const PairSources& src) {
   const int count = b.count;
-#pragma omp simd
+#if defined(__clang__)
+#pragma clang loop vectorize(disable)
+#endif
   for (int l = 0; l < count; ++l) {
     const std::uint32_t i = b.i[l], j = b.j[l], k = b.k[l];
     b.R_i[l] = src.R[i], b.R_j[l] = src.R[j];
