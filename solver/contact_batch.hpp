@@ -72,6 +72,7 @@ template <class Fx>
     if constexpr (Fx::twisting) b.u_t[l] = src.u_t[k];
   }
 }
+#undef TINYDEM_NOT_VECTORISED
 
 // The law on lane l of a batch (PairBatch, or WallBatch of wall_batch.hpp)
 // with geometry g: springs read from the lane and advanced in place, F and
