@@ -55,19 +55,21 @@ target_include_directories(tinydem_render PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${S
 target_compile_definitions(tinydem_render PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(tinydem_render PUBLIC tinydem_solver ${OSMESA_LIBRARY} Threads::Threads)
 
-# scenes/: scene files, readers and writers, the command line (cli_*.cpp and main.cpp).
-file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
-list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/(main|mesh_check)\\.cpp$")
-# CGAL (header-only) only in scenes/mesh_check.cpp: its target adds -frounding-math
+# scenes/: in layers, one folder per concern (scenes/README.md): files, mesh,
+# builders, scene_file, run, output, study, cli; the built-in scene files in
+# scenes/builtin/.
+file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*/*.cpp)
+list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/(cli/main|mesh/check)\\.cpp$")
+# CGAL (header-only) only in scenes/mesh/check.cpp: its target adds -frounding-math
 # and its headers compile slowly, so it is a library of its own, linked privately.
 find_package(CGAL REQUIRED)
-add_library(tinydem_mesh_check STATIC ${CMAKE_SOURCE_DIR}/scenes/mesh_check.cpp)
+add_library(tinydem_mesh_check STATIC ${CMAKE_SOURCE_DIR}/scenes/mesh/check.cpp)
 target_link_libraries(tinydem_mesh_check PUBLIC tinydem_solver PRIVATE CGAL::CGAL)
 add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
 target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tinydem_mesh_check tomlplusplus::tomlplusplus)
 target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/main.cpp)
+add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/cli/main.cpp)
 target_link_libraries(tinydem PRIVATE tinydem_scenes)
 
 # tests/ (CTest is included near the top: CGAL's package would otherwise

@@ -6,10 +6,10 @@
 //
 //   bench_bandwidth [MB ...]      (default sizes 1 8 32 128)
 //
-// Arithmetic scales with the cores; reading memory need not, when other
-// programs share it: at 100,000 spheres a step streams some 30 MB of
-// particle state, more than the 2 MB of L2 each core has, and two threads
-// are then limited by what the second line shows.
+// Arithmetic scales with the cores when they are free; reading memory need
+// not, when other programs share it. bench/compare.sh runs this beside the
+// settling benchmark to show what the machine gives two threads against one
+// at that moment (docs/performance.md).
 #include <omp.h>
 
 #include <algorithm>

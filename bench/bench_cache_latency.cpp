@@ -11,9 +11,9 @@
 //   - other: the other thread wrote it (the line comes from the other core);
 //   - pair:  two threads chase buffers of their own at once (does one
 //            core's load slow the other's?).
-// Two threads are needed (OMP_NUM_THREADS is set to 2 here). The step of
-// step_batched keeps each force block with one thread (solver/block_queue.hpp)
-// because of what "other" shows.
+// Two threads are needed (OMP_NUM_THREADS is set to 2 here). The solver's
+// step keeps each force block with one thread (BlockQueue) because of what
+// "other" shows.
 #include <omp.h>
 
 #include <algorithm>

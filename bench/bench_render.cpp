@@ -1,5 +1,6 @@
-// The rendering benchmark of issue 3: 1280x720 frames of 2,000, 20,000 and
-// 100,000 spheres (a loose random bed in an open box), with PNG encoding.
+// The rendering benchmark (docs/rendering.md): 1280x720 frames of 2,000,
+// 20,000 and 100,000 spheres (a loose random bed in an open box), with PNG
+// encoding.
 //   bench_render [--counts 2000,20000,100000] [--size 1280x720] [--frames 6] [--out DIR]
 // Prints, per count: render time per frame (draw + read back; wall clock,
 // and the CPU time of all the process's threads, llvmpipe's included), PNG

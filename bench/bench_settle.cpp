@@ -1,5 +1,6 @@
-// The settling benchmark of the performance issue: spheres on a loose simple
-// cubic lattice in a closed box of six walls, settling, then resting.
+// The settling benchmark (docs/performance.md): 5 mm spheres at rest on a
+// loose simple cubic lattice (12 mm spacing) in a closed box of six walls,
+// settling into columns, then resting; about one contact per sphere.
 //   bench_settle [nx ny nz] [steps] [options]
 //     --effects LIST    comma-separated effects (default rotation,sliding,rolling,mesh;
 //                       "all" = every effect, drag with water's viscosity)
@@ -10,11 +11,14 @@
 //                       LIGGGHTS' fix nve/sphere does not
 //     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the lattice)
 //                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
+//   SKIN=METRES       environment: the neighbour-list skin (default 1/4 of the smallest radius)
 // Prints one line of key value pairs: particles, threads, million
-// particle-steps per second of the settling and bed phases, rebuilds, the
-// peak resident set (bytes, getrusage), a hash of the final state (x, v,
-// w, q bits), which is equal between runs exactly when the results are, and
-// one of the motion alone (x, v, w: equal with and without --no-orientation).
+// particle-steps per second of the settling and bed phases, rebuilds
+// (settling+bed), pairs, contacts, the peak resident set (bytes, getrusage),
+// the heap and the solver's memory by part (World::memory()), a hash of the
+// final state (x, v, w, q bits), which is equal between runs exactly when the
+// results are, and one of the motion alone (x, v, w: equal with and without
+// --no-orientation).
 #include <omp.h>
 #include <malloc.h>
 #include <sys/resource.h>
@@ -103,7 +107,7 @@ void write_atoms(const std::string& path, const Particles& p, const Box& domain,
 }  // namespace
 
 int main(int argc, char** argv) {
-  mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // as tinydem does (scenes/main.cpp): large arrays stay mapped
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);  // as the tinydem executable does: large arrays stay mapped
   std::vector<std::string> pos;
   unsigned effects = kRotation | kSliding | kRolling | kMesh;
   double r_min = 0.005, r_max = 0.005;
@@ -139,7 +143,7 @@ int main(int argc, char** argv) {
   const int steps = pos.size() == 4 ? std::atoi(pos[3].c_str()) : 5000;
   if (nx < 1 || ny < 1 || nz < 1 || steps < 1) usage("nx, ny, nz and steps must be positive");
 
-  const double spacing = r_max == r_min ? 0.012 : 2.1 * r_max;  // 12 mm for the issue's 5 mm spheres
+  const double spacing = r_max == r_min ? 0.012 : 2.1 * r_max;  // 12 mm for the default 5 mm spheres
   WorldConfig c;
   c.material.density = 1000;
   c.material.young = 1e6;

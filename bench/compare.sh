@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The performance issue's benchmark, tinydem against LIGGGHTS side by side.
+# tinydem against LIGGGHTS, side by side (docs/performance.md explains the tables).
 #
 #   bench/compare.sh [--repeats N] [--steps N] [--quick] [--no-liggghts] [--no-100k] [--effects-only] [--out DIR]
 #   bench/compare.sh --report DIR    the tables of an earlier run's results in DIR (one cut short, say)
@@ -20,16 +20,16 @@
 #   - once per repeat, tinydem's 2-thread speed-up at 100,000 spheres from
 #     three runs back to back (1,000 + 1,000 steps; one thread, two, one
 #     again: the two-thread run against the geometric mean of the others),
-#     and right after them the host's own ceiling (bench/bench_bandwidth.cpp):
+#     and right after them the machine's own ceiling (bench/bench_bandwidth.cpp):
 #     the same register arithmetic on one thread and on two, and the
 #     memory stream of 32 MB per thread, as 2-thread / 1-thread throughput.
-#     On a shared host two vCPUs need not give twice one, and its speed
+#     On a shared machine two vCPUs need not give twice one, and its speed
 #     changes between the table's runs, minutes apart.
 # Throughputs are million particle-steps per second, min-max over repeats;
 # ratio = tinydem / LIGGGHTS, per repeat, min-max. Each LIGGGHTS run is
 # bracketed by tinydem runs (tinydem, LIGGGHTS planes, tinydem, LIGGGHTS
 # mesh, tinydem): its ratio takes the geometric mean of the tinydem runs
-# just before and just after it, so that a host whose speed drifts during
+# just before and just after it, so that a machine whose speed drifts during
 # the minutes of a LIGGGHTS run tilts neither code.
 # Options: --repeats N (default 3), --steps N per phase (default 5000),
 # --quick (= --repeats 1 --steps 1000), --no-liggghts (tinydem only),
@@ -90,7 +90,7 @@ else
   # wait for when the machine has other work: with libgomp's default spin on a
   # shared 2-core machine a 2-thread run drops ten-fold, and threads that sleep
   # at once pay a wake-up per loop. Waiting threads spin briefly, then sleep,
-  # as in tinydem itself (scenes/main.cpp); set OMP_WAIT_POLICY=passive or
+  # as the tinydem executable does; set OMP_WAIT_POLICY=passive or
   # GOMP_SPINCOUNT to compare.
   if [ -z "${OMP_WAIT_POLICY:-}" ]; then export GOMP_SPINCOUNT="${GOMP_SPINCOUNT:-10000}"; fi
 
@@ -210,7 +210,7 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   {
     c = $1; code = $2; t = $3; n[c] = $4
     ++rows; rc[rows] = c; rcode[rows] = code; rt[rows] = t; rs[rows] = $5; rb[rows] = $6
-    # the repeat: column 10; results of before it had one tinydem run per repeat, first
+    # the repeat: column 10; nine-column results have one tinydem run per repeat, made first
     if (NF >= 10) rr[rows] = $10
     else { if (code == "tinydem") ++runs[c, t]; rr[rows] = runs[c, t] }
     upd("settle" SUBSEP c SUBSEP code SUBSEP t, $5); upd("bed" SUBSEP c SUBSEP code SUBSEP t, $6)

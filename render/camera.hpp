@@ -3,7 +3,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "settings.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "colormap.hpp"
+#include "render/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "settings.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

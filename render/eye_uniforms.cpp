@@ -1,6 +1,6 @@
-#include "eye_uniforms.hpp"
+#include "render/eye_uniforms.hpp"
 
-#include "gl_program.hpp"
+#include "render/gl_program.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "framebuffers.hpp"
+#include "render/framebuffers.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 #include <GL/glcorearb.h>
 

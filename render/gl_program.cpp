@@ -1,4 +1,4 @@
-#include "gl_program.hpp"
+#include "render/gl_program.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "image_compare.hpp"
+#include "render/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>

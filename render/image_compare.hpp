@@ -2,7 +2,7 @@
 #pragma once
 #include <cstddef>
 
-#include "image.hpp"
+#include "render/image.hpp"
 
 namespace tinydem::render {
 

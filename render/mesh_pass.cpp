@@ -1,11 +1,11 @@
-#include "mesh_pass.hpp"
+#include "render/mesh_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
-#include "gl_program.hpp"
-#include "shaders.hpp"
+#include "render/gl_program.hpp"
+#include "render/shaders.hpp"
 
 namespace tinydem::render {
 

@@ -9,8 +9,8 @@
 
 #include <glm/glm.hpp>
 
-#include "../solver/mesh.hpp"
-#include "eye_uniforms.hpp"
+#include "solver/mesh.hpp"
+#include "render/eye_uniforms.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "overlay.hpp"
+#include "render/overlay.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "colormap.hpp"
-#include "gl_program.hpp"
-#include "shaders.hpp"
+#include "render/colormap.hpp"
+#include "render/gl_program.hpp"
+#include "render/shaders.hpp"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "frame_input.hpp"
-#include "settings.hpp"
+#include "render/frame_input.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "png.hpp"
+#include "render/png.hpp"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
-#include "png_worker.hpp"
+#include "render/png_worker.hpp"
 
-#include "png.hpp"
+#include "render/png.hpp"
 
 namespace tinydem::render {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "image.hpp"
+#include "render/image.hpp"
 
 namespace tinydem::render {
 

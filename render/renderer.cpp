@@ -5,7 +5,7 @@
 //   3. sphere index and exact depth at each pixel centre, over the mesh;
 //   4. spheres lit once per pixel from the indices, blended over the picture;
 //   5. translucent faces back to front, then the overlay; read back.
-#include "renderer.hpp"
+#include "render/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,12 +13,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "framebuffers.hpp"
-#include "gl_context.hpp"
-#include "gl_program.hpp"
-#include "mesh_pass.hpp"
-#include "overlay.hpp"
-#include "sphere_pass.hpp"
+#include "render/framebuffers.hpp"
+#include "render/gl_context.hpp"
+#include "render/gl_program.hpp"
+#include "render/mesh_pass.hpp"
+#include "render/overlay.hpp"
+#include "render/sphere_pass.hpp"
 
 namespace tinydem::render {
 

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "camera.hpp"
-#include "frame_input.hpp"
-#include "image.hpp"
-#include "settings.hpp"
+#include "render/camera.hpp"
+#include "render/frame_input.hpp"
+#include "render/image.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "settings.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

@@ -1,4 +1,4 @@
-#include "shaders.hpp"
+#include "render/shaders.hpp"
 
 namespace tinydem::render::shaders {
 

@@ -1,13 +1,13 @@
-#include "sphere_pass.hpp"
+#include "render/sphere_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
 
-#include "colormap.hpp"
-#include "gl_program.hpp"
-#include "shaders.hpp"
+#include "render/colormap.hpp"
+#include "render/gl_program.hpp"
+#include "render/shaders.hpp"
 
 namespace tinydem::render {
 

@@ -19,9 +19,9 @@
 
 #include <glm/glm.hpp>
 
-#include "eye_uniforms.hpp"
-#include "frame_input.hpp"
-#include "settings.hpp"
+#include "render/eye_uniforms.hpp"
+#include "render/frame_input.hpp"
+#include "render/settings.hpp"
 
 namespace tinydem::render {
 

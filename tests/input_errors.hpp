@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/input_error.hpp"
+#include "scenes/files/input_error.hpp"
 
 namespace tinydem_test {
 

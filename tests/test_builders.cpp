@@ -16,10 +16,10 @@
 
 #include "child_process.hpp"
 #include "input_errors.hpp"
-#include "scenes/builder_args_toml.hpp"
-#include "scenes/builders.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/scene.hpp"
+#include "scenes/scene_file/builder_args.hpp"
+#include "scenes/builders/builders.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/scene_file/scene.hpp"
 
 using namespace tinydem;
 using Catch::Contains;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "scenes/builder_args_toml.hpp"
-#include "scenes/builders.hpp"
-#include "scenes/mesh_check.hpp"
+#include "scenes/scene_file/builder_args.hpp"
+#include "scenes/builders/builders.hpp"
+#include "scenes/mesh/check.hpp"
 
 using namespace tinydem;
 

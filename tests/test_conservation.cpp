@@ -1,4 +1,4 @@
-// Conserved quantities of spec section 10.
+// Conserved quantities of docs/physics.md section 13.
 #include <catch2/catch.hpp>
 
 #include "solver/timestep.hpp"
@@ -50,7 +50,7 @@ TEST_CASE("linear and angular momentum are conserved in particle-only contact", 
   w.steps(4000);
   REQUIRE(w.energies().contacts + w.rebuilds() > 0);
   CHECK(norm(w.momentum() - P0) < 1e-12 * scale);
-  // Torques balance pair by pair (spec 6.5), and semi-implicit Euler keeps
+  // Torques balance pair by pair (docs/physics.md section 9), and semi-implicit Euler keeps
   // x x v + I w exactly up to round-off.
   CHECK(norm(w.angular_momentum() - L0) < 1e-12 * scale * 0.1);
 }

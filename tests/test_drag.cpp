@@ -1,4 +1,4 @@
-// Stokes drag (spec section 2): gamma_v = 9 eta / (2 rho R^2), gamma_w = 10/3 gamma_v.
+// Stokes drag (docs/physics.md section 2): gamma_v = 9 eta / (2 rho R^2), gamma_w = 10/3 gamma_v.
 #include <catch2/catch.hpp>
 
 #include "world_fixtures.hpp"

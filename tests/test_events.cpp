@@ -1,4 +1,4 @@
-// Scripted events ([[event]], scenes/simulation.cpp): they fire at their
+// Scripted events ([[event]], scenes/run/simulation.cpp): they fire at their
 // times, a turn by an angle ends exactly at that angle, spawns wait for their
 // start, and a bad event is an input error naming its key.
 #include <catch2/catch.hpp>
@@ -7,9 +7,9 @@
 #include <string>
 
 #include "child_process.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/scene.hpp"
-#include "scenes/simulation.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/run/simulation.hpp"
 
 using namespace tinydem;
 using Catch::Contains;

@@ -1,5 +1,5 @@
 // Ghost collisions: a sphere on a floor of many triangles must feel what it
-// feels on one rectangle (spec section 9: a particle may touch several
+// feels on one rectangle (docs/physics.md section 12: a particle may touch several
 // elements at once). Genuine edge and corner contacts must stay.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Normal impacts against the closed forms of spec section 8 and against an
+// Normal impacts against the closed forms of docs/physics.md section 11 and against an
 // independent high-accuracy integration of the same contact law.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -104,7 +104,7 @@ Impact sphere_wall(const Material& m, double R, double v, double dt) {
 }
 
 // The same contact law, integrated independently with classical RK4 at a
-// tiny step: m* delta'' = -(k_n delta + c_n delta'), k_n and c_n of spec 4.
+// tiny step: m* delta'' = -(k_n delta + c_n delta'), k_n and c_n of docs/physics.md section 4.
 double reference_restitution(double m_eff, double R_eff, double E_eff, double e_n, double v) {
   const double beta = damping_ratio(e_n);
   auto accel = [&](double d, double dd) {
@@ -123,7 +123,7 @@ double reference_restitution(double m_eff, double R_eff, double E_eff, double e_
     d += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
     dd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
     // Contact ends where the force vanishes or the overlap does, whichever
-    // comes first in the model (the force may turn attractive: spec 6).
+    // comes first in the model (the force may turn attractive: docs/physics.md section 6).
     if (d <= 0 && dd < 0) break;
   }
   return -dd / v;
@@ -191,6 +191,6 @@ TEST_CASE("time-step estimates match their formulas", "[hertz]") {
   const Material m = glass(0.5);
   const double R = 0.001;
   CHECK(reference_dt(R, m) == Approx(R * std::sqrt(m.density * (1 - 0.09) / m.young)));
-  // About 0.17 of the Rayleigh time for nu = 0.3 (spec section 8).
+  // About 0.17 of the Rayleigh time for nu = 0.3 (docs/physics.md section 11).
   CHECK(reference_dt(R, m) / rayleigh_time(R, m) == Approx(0.17).epsilon(0.03));
 }

@@ -1,4 +1,4 @@
-// Semi-implicit Euler and the quaternion update of spec section 7.
+// Semi-implicit Euler and the quaternion update of docs/physics.md section 10.
 #include <catch2/catch.hpp>
 
 #include "solver/integrator.hpp"

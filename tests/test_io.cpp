@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "scenes/atomic_file.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/particle_table.hpp"
-#include "scenes/vtk_writer.hpp"
+#include "scenes/files/atomic_file.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/files/particle_table.hpp"
+#include "scenes/output/vtk_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace tinydem;

@@ -1,4 +1,4 @@
-// Effective moduli and damping of spec section 4, and the traps of section 11.
+// Effective moduli and damping of docs/physics.md section 4, and the traps of docs/physics.md section 15.
 #include <catch2/catch.hpp>
 
 #include "solver/contact.hpp"
@@ -24,7 +24,7 @@ TEST_CASE("effective moduli for two materials, one material, and a rigid wall", 
   CHECK(effective_shear(a, wall) == Approx(Ga / (2 - 0.3)).epsilon(1e-14));
 }
 
-TEST_CASE("damping ratio: zero for e_n = 1, the spec's formula otherwise", "[material]") {
+TEST_CASE("damping ratio: zero for e_n = 1, the closed form otherwise", "[material]") {
   CHECK(damping_ratio(1.0) == 0.0);
   for (double e : {1e-4, 0.1, 0.5, 0.9, 0.999}) {
     const double l = std::log(e);

@@ -1,4 +1,4 @@
-// The mesh checks (scenes/mesh_check.cpp) on small meshes whose answer is
+// The mesh checks (scenes/mesh/check.cpp) on small meshes whose answer is
 // known by construction: a cube is closed and encloses side^3, a face made of
 // collinear points is degenerate, two triangles that pierce each other cross,
 // a face whose vertex order is reversed is flipped. And `tinydem check-mesh`
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "scenes/mesh_check.hpp"
+#include "scenes/mesh/check.hpp"
 
 using namespace tinydem;
 using Catch::Contains;

@@ -1,4 +1,4 @@
-// OBJ and PLY mesh files (scenes/mesh_obj.cpp, scenes/mesh_ply.cpp, through
+// OBJ and PLY mesh files (scenes/mesh/obj.cpp, scenes/mesh/ply.cpp, through
 // read_mesh_file): the elements they hold, exactly, and a one-line
 // InputError naming the file and the line (binary PLY: the element) for
 // every kind of malformed file. Also in a scene's [[mesh]] file key.
@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/scene.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/mesh/read_mesh.hpp"
 
 using namespace tinydem;
 using Catch::Contains;

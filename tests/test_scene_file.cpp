@@ -1,4 +1,4 @@
-// Scene files (scenes/scene_file.cpp) and mesh files (scenes/mesh_file.cpp):
+// Scene files (scenes/scene_file/read_scene.cpp) and mesh files (scenes/mesh/read_mesh.cpp):
 // valid input parses into the expected values, and every kind of bad input
 // is an InputError whose one-line message names the file and the key or line.
 #include <catch2/catch.hpp>
@@ -16,10 +16,11 @@
 
 #include "child_process.hpp"
 #include "input_errors.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/particle_table.hpp"
-#include "scenes/scene.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/files/particle_table.hpp"
+#include "scenes/scene_file/scene.hpp"
 #include "solver/effects.hpp"
+#include "scenes/mesh/read_mesh.hpp"
 
 using namespace tinydem;
 using Catch::Contains;
@@ -535,7 +536,7 @@ TEST_CASE("a mesh file with radius indices in a scene", "[scene]") {
   CHECK((s.effects & kMesh) != 0);
 }
 
-// Needs read_particles_csv / write_particles_csv from scenes/particles_csv.cpp.
+// Needs read_particles_csv / write_particles_csv from scenes/files/particles_csv.cpp.
 TEST_CASE("particles_file rows follow the [[particle]] entries", "[scene][csv]") {
   TempDir tmp;
   ParticleRow row;

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "scenes/measure.hpp"
-#include "scenes/scene.hpp"
-#include "scenes/simulation.hpp"
+#include "scenes/run/measure.hpp"
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/run/simulation.hpp"
 
 using namespace tinydem;
 namespace fs = std::filesystem;
@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string builtin(const std::string& name) {
-  return (fs::path(TINYDEM_SOURCE_DIR) / "scenes" / (name + ".toml")).string();
+  return (fs::path(TINYDEM_SOURCE_DIR) / "scenes" / "builtin" / (name + ".toml")).string();
 }
 
 int group_of(const Scene& s, const std::string& name) {

@@ -1,8 +1,8 @@
-// The springs of spec section 6 are advanced before the trial force is taken
+// The springs of docs/physics.md section 6 are advanced before the trial force is taken
 // (as LAMMPS and LIGGGHTS do), not after: a force from the spring as it was
 // lags the motion by one step, and a lagging spring feeds energy into every
 // sticking contact (negative damping of about omega dt per cycle). These
-// tests pin the behaviour that order decides: see docs/theory.md.
+// tests pin the behaviour that order decides: see docs/physics.md section 15.1.
 #include <catch2/catch.hpp>
 
 #include "world_fixtures.hpp"

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "scenes/study_bed.hpp"
-#include "scenes/study_box.hpp"
-#include "scenes/study_impact.hpp"
-#include "scenes/study_table.hpp"
-#include "scenes/study_worlds.hpp"
+#include "scenes/study/bed.hpp"
+#include "scenes/study/box.hpp"
+#include "scenes/study/impact.hpp"
+#include "scenes/study/table.hpp"
+#include "scenes/study/worlds.hpp"
 #include "solver/timestep.hpp"
 
 using namespace tinydem;
@@ -104,16 +104,16 @@ TEST_CASE("study: the sampled packing fraction of scattered spheres is their vol
   CHECK(packing_fraction(p, {{0, 0, 0}, {L, L, L}}, kBeadRmin / 5) == Approx(exact).epsilon(0.01));
 }
 
-TEST_CASE("study: the model's exact impacts agree with the closed forms of spec 8", "[study]") {
+TEST_CASE("study: the model's exact impacts agree with the closed forms of docs/physics.md section 11", "[study]") {
   for (bool wall : {true, false}) {
     const ImpactSpec s = impact(1.0, wall);
     const ImpactResult ex = exact_impact(s);
-    // 2.87 in spec 8 is the rounded constant of the Hertz contact time.
+    // 2.87 in docs/physics.md section 11 is the rounded constant of the Hertz contact time.
     CHECK(ex.contact_time == Approx(closed_contact_time(s)).epsilon(0.002));
     CHECK(ex.max_overlap == Approx(closed_max_overlap(s)).epsilon(1e-6));
     CHECK(ex.restitution == Approx(1.0).epsilon(1e-6));
   }
-  // Damping calibrated to e_n reproduces it (docs/theory.md: to 1e-7).
+  // Damping calibrated to e_n reproduces it (docs/physics.md section 16: to 1e-7).
   CHECK(exact_impact(impact(0.5, true)).restitution == Approx(0.5).epsilon(1e-5));
   // Gross sliding: the tangential impulse is mu (1+e) m v_n exactly; the spin
   // differs from the rigid-body 5/2 mu (1+e) v_n / R by the lever arm R - delta/2.

@@ -1,16 +1,16 @@
-// The accuracy study's rows on scene files (scenes/study_scene_rows.cpp,
-// study_sweep_scenes.cpp): the Beverloo fit against exact synthetic data,
+// The accuracy study's rows on scene files (scenes/study/scene_rows.cpp,
+// scenes/study/sweep_scenes.cpp): the Beverloo fit against exact synthetic data,
 // the table of rows, and rows run in process on the marble run's quick form.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "scenes/cli.hpp"
-#include "scenes/study_beverloo.hpp"
-#include "scenes/study_scene_rows.hpp"
-#include "scenes/study_scene_run.hpp"
-#include "scenes/study_sweeps.hpp"
+#include "scenes/scene_file/builtin_scenes.hpp"
+#include "scenes/study/beverloo.hpp"
+#include "scenes/study/scene_rows.hpp"
+#include "scenes/study/scene_run.hpp"
+#include "scenes/study/sweeps.hpp"
 #include "solver/effects.hpp"
 
 using namespace tinydem;

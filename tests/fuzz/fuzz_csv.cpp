@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "fuzz_common.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/particle_table.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/files/particle_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tinydem;

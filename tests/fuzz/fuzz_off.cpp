@@ -4,8 +4,9 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "scenes/input_error.hpp"
-#include "scenes/scene.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/mesh/read_mesh.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tinydem;

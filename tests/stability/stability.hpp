@@ -7,7 +7,7 @@
 //   - every centre is inside its container (the walls of the box, not the
 //     domain), to within a tiny tolerance for round-off;
 //   - the particle count equals the start count minus World::removed();
-//   - the total energy (World::energies().total(), spec section 10) never
+//   - the total energy (World::energies().total(), docs/physics.md section 13) never
 //     rises above its start by more than a bound each case states and
 //     justifies; the rise above the running minimum is recorded too (energy
 //     created after dissipation would show there).

@@ -1,6 +1,6 @@
 // A particle fired at 1000 m/s leaves the domain: it is removed and
 // reported (World::removed()), the others are untouched, and the memory the
-// run needs does not grow with how far the particle got (spec 9: the cell
+// run needs does not grow with how far the particle got (docs/physics.md section 12: the cell
 // grid covers the domain, not the particles' bounding box).
 #include <sys/resource.h>
 

@@ -121,14 +121,14 @@ TEST_CASE("stability: a sphere sticking on a floor with e_n = 1 keeps its energy
 
 // A sphere that rolls (without slipping) onto a floor at 1 m/s, e_n = 0.5,
 // mu_r = 0.1, all effects. Its total energy should only fall.
-// It failed with the spec's Coulomb reset (docs/theory.md): in the first step of the contact the total energy jumps by 29% of
+// It failed with a Coulomb reset without the empty-spring rule (docs/physics.md section 6.5): in the first step of the contact the total energy jumps by 29% of
 // the kinetic energy (1.35e-4 J of 4.7e-4 J), the same at a tenth of the
 // step; with e_n = 0.1 the jump is 215%; with rolling off it is zero. The
-// jump is elastic energy of the rolling spring: at the Coulomb limit spec 6.4
+// jump is elastic energy of the rolling spring: at the Coulomb limit docs/physics.md section 6.4
 // resets u_r = -(F_r + c_r v_r)/k_r, which stores (c_r |v_r| - mu_r |F_n|)^2 /
 // (2 k_r); with k_r = k_n ~ sqrt(delta) -> 0 at first touch and c_r = c_n ~
 // sqrt(k_n), that tends to 2.5 beta^2 m* |v_r|^2, energy that no force put in
-// (spec 10 counts it as elastic energy). The same reset on the sliding spring
+// (docs/physics.md section 13 counts it as elastic energy). The same reset on the sliding spring
 // stores (c_s |v_s|)^2 / (2 k_s), smaller by the factor (c_s/c_n)^2 k_n/k_s.
 // The reset that keeps u = -(F + c v)/k only when the spring force points
 // along F (else u = 0) stores no such energy: it passes.

@@ -16,9 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "scenes/input_error.hpp"
-#include "scenes/particle_table.hpp"
-#include "scenes/scene.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/files/particle_table.hpp"
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/mesh/read_mesh.hpp"
 
 using namespace tinydem;
 namespace fs = std::filesystem;

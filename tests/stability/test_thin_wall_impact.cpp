@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "scenes/simulation.hpp"
+#include "scenes/run/simulation.hpp"
 #include "solver/timestep.hpp"
 #include "stability.hpp"
 

@@ -1,0 +1,122 @@
+// `tinydem render DIR [--out DIR2] [--size WxH] [--set camera.key=value ...]`:
+// draws DIR/particles%06d.csv again as DIR2/frame%06d.png (DIR2 defaults to
+// DIR). A directory of `tinydem run` holds render.toml, mesh%06d.csv and
+// energy.csv (the times); CSV frames of another tool get automatic framing
+// and no mesh.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "scenes/files/atomic_file.hpp"
+#include "scenes/cli/commands.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/output/pictures.hpp"
+
+namespace tinydem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArgs {
+  std::string dir, out;
+  std::array<int, 2> size{0, 0};
+  std::vector<std::string> overrides;
+};
+
+RenderArgs parse(const Args& args) {
+  RenderArgs r;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&]() -> const std::string& {
+      if (k + 1 >= args.size()) throw InputError(a + ": expected a value after it");
+      return args[++k];
+    };
+    if (a == "--out") r.out = value();
+    else if (a == "--size") r.size = parse_size(a, value());
+    else if (a == "--set") r.overrides.push_back(value());
+    else if (!a.empty() && a[0] == '-') throw InputError("render: unknown option '" + a + "'");
+    else if (r.dir.empty()) r.dir = a;
+    else throw InputError("render: unexpected argument '" + a + "' (one directory)");
+  }
+  if (r.dir.empty()) throw InputError("render: expected the directory of a run (or of CSV frames)");
+  return r;
+}
+
+// The time of each frame: column 1 of energy.csv, one row per frame from 0.
+std::vector<double> frame_times(const std::string& path) {
+  std::vector<double> times;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return times;
+  std::istringstream in(read_file(path));
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1) {
+      if (line.rfind("time", 0) != 0) throw InputError(path + ":1: expected a header starting with 'time'");
+      continue;
+    }
+    if (line.empty()) continue;
+    char* end = nullptr;
+    const double t = std::strtod(line.c_str(), &end);
+    if (end == line.c_str() || (*end != ',' && *end != '\0' && *end != '\r') || !std::isfinite(t))
+      throw InputError(path + ":" + std::to_string(n) + ": expected the time as the first column");
+    times.push_back(t);
+  }
+  return times;
+}
+
+}  // namespace
+
+int cli_render(const Args& args) {
+  const RenderArgs a = parse(args);
+  std::error_code ec;
+  if (!fs::exists(a.dir, ec)) throw InputError(a.dir + ": no such directory");
+  if (!fs::is_directory(a.dir, ec)) throw InputError(a.dir + ": not a directory (expected the output directory of a run)");
+  const auto frames = numbered_files(a.dir, "particles", "csv");
+  if (frames.empty())
+    throw InputError(a.dir + ": no frames particles%06d.csv (expected the output directory of tinydem run, "
+                             "or CSV frames x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz)");
+
+  const std::string record = a.dir + "/render.toml";
+  const PictureKeys keys = read_picture_keys(record, a.overrides);
+  std::map<int, Mesh> meshes;  // from frame k on
+  for (const auto& [k, path] : numbered_files(a.dir, "mesh", "csv")) meshes[k] = read_mesh_csv(path);
+  const std::vector<double> times = frame_times(a.dir + "/energy.csv");
+
+  // Defaults for what render.toml leaves out (everything, for another tool's frames).
+  const ParticleTable first = read_particles_csv(frames.front().second);
+  const ParticleTable last = frames.size() > 1 ? read_particles_csv(frames.back().second) : ParticleTable{};
+  const Mesh no_mesh;
+  auto mesh_at = [&](int frame) -> const Mesh& {
+    auto it = meshes.upper_bound(frame);
+    return it == meshes.begin() ? no_mesh : std::prev(it)->second;
+  };
+  const std::string name = fs::path(a.dir).lexically_normal().filename().string();
+  const PictureDefaults defaults =
+      data_defaults({&first, &last}, mesh_at(frames.front().first), name.empty() ? a.dir : name);
+  const render::RenderSettings settings = picture_settings(keys, defaults, a.size, record);
+
+  const std::string out = a.out.empty() ? a.dir : a.out;
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error(out + ": cannot create output directory: " + ec.message());
+  render::Renderer renderer(settings);
+  render::PngWorker worker;
+  for (const auto& [k, path] : frames) {
+    const ParticleColumns columns(k == frames.front().first ? first : read_particles_csv(path));
+    render::FrameInput f = columns.input();
+    f.mesh = &mesh_at(k);
+    f.frame = k;
+    f.has_time = k >= 0 && static_cast<std::size_t>(k) < times.size();
+    f.time = f.has_time ? times[k] : 0;
+    worker.submit(out + "/" + numbered_name("frame", k, "png"), renderer.render(f));
+  }
+  worker.finish();
+  std::printf("tinydem: %zu frames drawn, %dx%d, into %s/frame%%06d.png\n", frames.size(), settings.width,
+              settings.height, out.c_str());
+  return 0;
+}
+
+}  // namespace tinydem

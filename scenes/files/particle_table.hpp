@@ -1,0 +1,35 @@
+// Particle state as it is stored in CSV frames and read back by
+// `particles_file`: columns x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz (q0 scalar).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
+
+namespace tinydem {
+
+struct ParticleRow {
+  Vec3 x;
+  double R = 0;
+  Vec3 v;
+  Quat q;
+  Vec3 w;
+};
+
+using ParticleTable = std::vector<ParticleRow>;
+
+// The header line of the format, without a newline.
+extern const char* const kParticleCsvHeader;
+
+// Reads a CSV frame; throws InputError naming the file and line on any
+// malformed row, wrong column count, non-finite value, radius <= 0 or a
+// quaternion that is not of unit length (to 1e-6; it is then normalised).
+ParticleTable read_particles_csv(const std::string& path);
+
+// Writes the table with full round-trip precision (%.17g) to path, through a
+// temporary file renamed into place, so that a reader never sees half a file.
+// Throws std::runtime_error naming the path when the file cannot be written.
+void write_particles_csv(const std::string& path, const ParticleTable& rows);
+
+}  // namespace tinydem

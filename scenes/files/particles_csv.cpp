@@ -1,0 +1,171 @@
+// CSV frames of particle state: x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz.
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scenes/files/atomic_file.hpp"
+#include "scenes/files/input_error.hpp"
+#include "scenes/files/particle_table.hpp"
+
+namespace tinydem {
+
+const char* const kParticleCsvHeader = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
+
+namespace {
+
+constexpr int kColumns = 14;
+using Columns = std::array<double, kColumns>;
+constexpr const char* kColumnNames[kColumns] = {"x",  "y",  "z",  "R",  "vx", "vy", "vz",
+                                                "q0", "q1", "q2", "q3", "wx", "wy", "wz"};
+
+// How far |q| may be from 1 in the file before the row is rejected.
+constexpr double kUnitTolerance = 1e-6;
+// |q|^2 of a quaternion that was normalised in double precision is this close
+// to 1; such a quaternion is kept bit for bit, so that frames round-trip exactly.
+constexpr double kRoundOff = 8 * DBL_EPSILON;
+
+// Where a row came from; fail() throws the one-line "<file>:<line>: ..." error.
+struct Where {
+  const std::string& path;
+  int line;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path + ":" + std::to_string(line) + ": " + what);
+  }
+};
+
+// Splits text into lines, dropping "\n" or "\r\n"; a final newline ends the last line.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+
+  bool next(std::string_view& line) {
+    if (pos_ >= text_.size()) return false;
+    std::size_t end = text_.find('\n', pos_);
+    if (end == std::string_view::npos) end = text_.size();
+    line = text_.substr(pos_, end - pos_);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos_ = end + 1;
+    ++number_;
+    return true;
+  }
+  int number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  int number_ = 0;
+};
+
+std::string_view trim(std::string_view s) {
+  const std::size_t first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// The text quoted in a message: at most 40 characters, control characters shown as '?'.
+std::string quoted(std::string_view s) {
+  std::string out(s.substr(0, 40));
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  return "\"" + out + (s.size() > 40 ? "...\"" : "\"");
+}
+
+std::vector<std::string_view> split(std::string_view line, char separator) {
+  std::vector<std::string_view> fields;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = line.find(separator, start);
+    fields.push_back(line.substr(start, end == std::string_view::npos ? end : end - start));
+    if (end == std::string_view::npos) return fields;
+    start = end + 1;
+  }
+}
+
+std::string column_label(int k) { return "column " + std::to_string(k + 1) + " (" + kColumnNames[k] + ")"; }
+
+double parse_number(std::string_view field, int k, const Where& at) {
+  const std::string text(trim(field));
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    at.fail(column_label(k) + ": expected a number, found " + quoted(field));
+  if (!std::isfinite(value)) at.fail(column_label(k) + ": expected a finite number, found " + quoted(field));
+  return value;
+}
+
+// q as read, if it is unit to round-off; normalised if it is unit to kUnitTolerance.
+Quat unit_quaternion(const Quat& q, const Where& at) {
+  const double n2 = norm2(q);
+  if (!(std::abs(std::sqrt(n2) - 1) <= kUnitTolerance)) {
+    char found[32];
+    std::snprintf(found, sizeof found, "%.9g", std::sqrt(n2));
+    at.fail(std::string("columns 8-11 (q0..q3): expected a unit quaternion (|q| = 1 to 1e-6), found |q| = ") +
+            found);
+  }
+  return std::abs(n2 - 1) <= kRoundOff ? q : normalized(q);
+}
+
+ParticleRow parse_row(std::string_view line, const Where& at) {
+  const std::vector<std::string_view> fields = split(line, ',');
+  if (fields.size() != kColumns)
+    at.fail("expected " + std::to_string(kColumns) + " columns " + kParticleCsvHeader + ", found " +
+            std::to_string(fields.size()));
+  Columns c;
+  for (int k = 0; k < kColumns; ++k) c[k] = parse_number(fields[k], k, at);
+  ParticleRow row;
+  row.x = {c[0], c[1], c[2]};
+  row.R = c[3];
+  if (!(row.R > 0)) at.fail(column_label(3) + ": expected a radius > 0, found " + quoted(trim(fields[3])));
+  row.v = {c[4], c[5], c[6]};
+  row.q = unit_quaternion({c[7], c[8], c[9], c[10]}, at);
+  row.w = {c[11], c[12], c[13]};
+  return row;
+}
+
+void check_header(LineReader& lines, const std::string& path) {
+  const std::string expected = std::string("expected the header line ") + kParticleCsvHeader;
+  std::string_view line;
+  if (!lines.next(line)) Where{path, 1}.fail(expected + ", found an empty file");
+  if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte order mark
+  if (line != kParticleCsvHeader) Where{path, 1}.fail(expected + ", found " + quoted(line));
+}
+
+std::string read_text(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+}
+
+Columns columns(const ParticleRow& r) {
+  return {r.x.x, r.x.y, r.x.z, r.R, r.v.x, r.v.y, r.v.z, r.q.w, r.q.x, r.q.y, r.q.z, r.w.x, r.w.y, r.w.z};
+}
+
+}  // namespace
+
+ParticleTable read_particles_csv(const std::string& path) {
+  const std::string text = read_text(path);
+  LineReader lines(text);
+  check_header(lines, path);
+  ParticleTable rows;
+  for (std::string_view line; lines.next(line);)
+    if (!trim(line).empty()) rows.push_back(parse_row(line, Where{path, lines.number()}));
+  return rows;
+}
+
+void write_particles_csv(const std::string& path, const ParticleTable& rows) {
+  write_file_atomically(path, [&](std::FILE* f) {
+    put(f, "%s\n", kParticleCsvHeader);
+    for (const ParticleRow& row : rows) {
+      const Columns c = columns(row);
+      for (int k = 0; k < kColumns; ++k) put(f, "%.17g%c", c[k], k + 1 < kColumns ? ',' : '\n');
+    }
+  });
+}
+
+}  // namespace tinydem

@@ -1,0 +1,420 @@
+#include "scenes/output/pictures.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "scenes/files/atomic_file.hpp"
+#include "scenes/files/input_error.hpp"
+
+namespace tinydem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Box kEmpty{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+
+void grow(Box& b, const Vec3& p, double r) {
+  for (int k = 0; k < 3; ++k) {
+    b.lo[k] = std::min(b.lo[k], p[k] - r);
+    b.hi[k] = std::max(b.hi[k], p[k] + r);
+  }
+}
+
+bool is_empty(const Box& b) { return !(b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z); }
+
+bool active(const Mesh& mesh, const Element& e) {
+  return e.group < 0 || static_cast<std::size_t>(e.group) >= mesh.groups.size() || mesh.groups[e.group].active;
+}
+
+void grow_by_mesh(Box& b, const Mesh& mesh) {
+  for (const Element& e : mesh.elements)
+    if (active(mesh, e))
+      for (int k = 0; k < vertex_count(e.shape); ++k) grow(b, e.v[k], e.radius);
+}
+
+// A box no thinner than a thousandth of its largest side (a lone floor is flat).
+Box thickened(Box b) {
+  const double size = std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z, 1e-9});
+  for (int k = 0; k < 3; ++k)
+    if (b.hi[k] - b.lo[k] < 1e-3 * size) {
+      b.lo[k] -= 0.5e-3 * size;
+      b.hi[k] += 0.5e-3 * size;
+    }
+  return b;
+}
+
+// [lo, hi] for a colour map; a single value gets a band around it.
+std::pair<double, double> band(double lo, double hi) {
+  if (!(lo <= hi)) return {0, 1};
+  if (lo == hi) return lo > 0 ? std::make_pair(0.9 * lo, 1.1 * lo) : std::make_pair(lo - 1, lo + 1);
+  return {lo, hi};
+}
+
+std::string number(double x) {  // round trip, and always a TOML float (so -0.0 stays -0.0)
+  char s[40];
+  std::snprintf(s, sizeof s, "%.17g", x);
+  std::string t = s;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
+
+std::string vec(const Vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      char u[8];
+      std::snprintf(u, sizeof u, "\\u%04x", c);
+      out += u;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+const char* const kShapeNames[] = {"point", "segment", "triangle", "rectangle"};
+
+}  // namespace
+
+std::array<int, 2> parse_size(const std::string& flag, const std::string& text) {
+  const std::string expected = flag + ": expected WxH with each side an integer in [" + std::to_string(kImageSideMin) +
+                               ", " + std::to_string(kImageSideMax) + "], got '" + text + "'";
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InputError(expected);
+  std::array<int, 2> size{};
+  const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
+  for (int k = 0; k < 2; ++k) {
+    const std::string& p = parts[k];
+    if (p.empty() || p.size() > 9 || p.find_first_not_of("0123456789") != std::string::npos) throw InputError(expected);
+    const long v = std::strtol(p.c_str(), nullptr, 10);
+    if (v < kImageSideMin || v > kImageSideMax) throw InputError(expected);
+    size[k] = static_cast<int>(v);
+  }
+  return size;
+}
+
+PictureDefaults scene_defaults(const Scene& scene) {
+  PictureDefaults d;
+  Box b = kEmpty;
+  grow_by_mesh(b, scene.mesh);
+  double r_lo = kInf, r_hi = -kInf, v0 = 0;
+  for (const ParticleRow& p : scene.particles) {
+    grow(b, p.x, p.R);
+    r_lo = std::min(r_lo, p.R);
+    r_hi = std::max(r_hi, p.R);
+    v0 = std::max(v0, norm(p.v));
+  }
+  for (const SpawnSpec& s : scene.spawns) {
+    grow(b, s.box.lo, s.r_max);
+    grow(b, s.box.hi, s.r_max);
+    r_lo = std::min(r_lo, s.r_min);
+    r_hi = std::max(r_hi, s.r_max);
+    v0 = std::max(v0, norm(s.velocity));
+  }
+  for (int k = 0; k < 3; ++k) {  // what lies outside the domain is removed anyway
+    b.lo[k] = std::max(b.lo[k], scene.domain.lo[k]);
+    b.hi[k] = std::min(b.hi[k], scene.domain.hi[k]);
+  }
+  d.frame = thickened(is_empty(b) ? scene.domain : b);
+  const double g = norm(scene.gravity);
+  d.up = g > 0 ? (-1.0 / g) * scene.gravity : Vec3{0, 0, 1};
+  std::tie(d.radius_lo, d.radius_hi) = band(r_lo, r_hi);
+  // The fastest a particle gets falling through the frame, from its start speed.
+  double height = 0;  // of the frame along up
+  for (int k = 0; k < 3; ++k) height += std::abs(d.up[k]) * (d.frame.hi[k] - d.frame.lo[k]);
+  d.speed_hi = std::sqrt(v0 * v0 + 2 * g * height);
+  if (!(d.speed_hi > 0)) d.speed_hi = 1;
+  d.title = scene.name;
+  return d;
+}
+
+PictureDefaults data_defaults(const std::vector<const ParticleTable*>& frames, const Mesh& mesh, std::string title) {
+  PictureDefaults d;
+  Box b = kEmpty;
+  grow_by_mesh(b, mesh);
+  double r_lo = kInf, r_hi = -kInf, v = 0;
+  for (const ParticleTable* t : frames)
+    for (const ParticleRow& p : *t) {
+      grow(b, p.x, p.R);
+      r_lo = std::min(r_lo, p.R);
+      r_hi = std::max(r_hi, p.R);
+      v = std::max(v, norm(p.v));
+    }
+  d.frame = thickened(is_empty(b) ? Box{{-1, -1, -1}, {1, 1, 1}} : b);
+  std::tie(d.radius_lo, d.radius_hi) = band(r_lo, r_hi);
+  d.speed_hi = v > 0 ? v : 1;
+  d.title = std::move(title);
+  return d;
+}
+
+namespace {
+
+render::CameraSpec camera_spec(const CameraKeys& c, const PictureDefaults& d, const std::string& where) {
+  render::CameraSpec s;
+  s.frame = c.frame ? *c.frame : d.frame;
+  s.target = c.target ? *c.target : 0.5 * (s.frame.lo + s.frame.hi);
+  const Vec3 up = c.up ? *c.up : d.up;
+  s.up = (1.0 / norm(up)) * up;
+  s.automatic = !c.position;
+  if (c.position) {
+    s.position = *c.position;
+    if (norm(cross(s.position - s.target, s.up)) == 0)
+      throw InputError(where + ": camera.position: the line of sight to the target is parallel to camera.up (or zero)");
+  }
+  s.fov_deg = c.fov;
+  s.orbit_deg_per_s = c.orbit;
+  return s;
+}
+
+}  // namespace
+
+render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDefaults& d, std::array<int, 2> size,
+                                        const std::string& where) {
+  const RenderKeys& k = keys.render;
+  render::RenderSettings s;
+  s.camera = camera_spec(keys.camera, d, where);
+  for (const EventSpec& e : keys.camera_events)
+    s.cues.push_back({e.time, e.transition, camera_spec(e.camera, d, where)});
+
+  const std::array<int, 2> wh = size[0] > 0 ? size : (k.size ? *k.size : std::array<int, 2>{1280, 720});
+  s.width = wh[0];
+  s.height = wh[1];
+  s.color_by = k.color_by == "radius" ? render::ColorBy::Radius
+               : k.color_by == "speed" ? render::ColorBy::Speed
+               : k.color_by == "none"  ? render::ColorBy::Uniform
+                                       : render::ColorBy::Id;
+  if (k.range) {
+    s.range_lo = (*k.range)[0];
+    s.range_hi = (*k.range)[1];
+  } else if (s.color_by == render::ColorBy::Radius) {
+    s.range_lo = d.radius_lo;
+    s.range_hi = d.radius_hi;
+  } else if (s.color_by == render::ColorBy::Speed) {
+    s.range_lo = 0;
+    s.range_hi = d.speed_hi;
+  }
+  s.pattern = k.pattern == "beachball" ? render::Pattern::BeachBall
+              : k.pattern == "plain"   ? render::Pattern::Plain
+                                       : render::Pattern::Checker;
+  s.overlay = k.overlay;
+  s.antialias = k.antialias;
+  s.shadows = k.shadows;
+  s.title = k.title ? *k.title : d.title;
+  s.mesh_opacity = k.mesh_opacity;
+  s.mesh_glass = k.mesh_glass;
+  return s;
+}
+
+void write_picture_keys(const std::string& path, const render::RenderSettings& s) {
+  write_file_atomically(path, [&](std::FILE* f) {
+    put(f, "# How `tinydem render` draws the frames of this directory, written by `tinydem run`:\n");
+    put(f, "# the scene's [camera] and [render] keys with every default filled in (docs/rendering.md).\n");
+    put(f, "[camera]\n");
+    if (!s.camera.automatic) put(f, "position = %s\n", vec(s.camera.position).c_str());
+    put(f, "target = %s\n", vec(s.camera.target).c_str());
+    put(f, "up = %s\n", vec(s.camera.up).c_str());
+    put(f, "fov = %s\n", number(s.camera.fov_deg).c_str());
+    put(f, "orbit = %s\n", number(s.camera.orbit_deg_per_s).c_str());
+    put(f, "frame = [%s, %s]\n", vec(s.camera.frame.lo).c_str(), vec(s.camera.frame.hi).c_str());
+    put(f, "\n[render]\n");
+    put(f, "size = [%d, %d]\n", s.width, s.height);
+    put(f, "color_by = \"%s\"\n", render::color_by_name(s.color_by));
+    if (s.range_lo < s.range_hi) put(f, "range = [%s, %s]\n", number(s.range_lo).c_str(), number(s.range_hi).c_str());
+    put(f, "pattern = \"%s\"\n", render::pattern_name(s.pattern));
+    put(f, "overlay = %s\n", s.overlay ? "true" : "false");
+    put(f, "antialias = %s\n", s.antialias ? "true" : "false");
+    put(f, "shadows = %s\n", s.shadows ? "true" : "false");
+    put(f, "title = %s\n", toml_string(s.title).c_str());
+    put(f, "mesh_opacity = %s\n", number(s.mesh_opacity).c_str());
+    put(f, "mesh_glass = %s\n", s.mesh_glass ? "true" : "false");
+    for (const render::CameraCue& q : s.cues) {
+      const render::CameraSpec& c = q.camera;
+      put(f, "\n[[event]]\ntime = %s\naction = \"camera\"\ntransition = %s\n", number(q.time).c_str(),
+          number(q.transition).c_str());
+      put(f, "camera = { %starget = %s, up = %s, fov = %s, orbit = %s, frame = [%s, %s] }\n",
+          c.automatic ? "" : ("position = " + vec(c.position) + ", ").c_str(), vec(c.target).c_str(),
+          vec(c.up).c_str(), number(c.fov_deg).c_str(), number(c.orbit_deg_per_s).c_str(), vec(c.frame.lo).c_str(),
+          vec(c.frame.hi).c_str());
+    }
+  });
+}
+
+void write_mesh_csv(const std::string& path, const Mesh& mesh) {
+  write_file_atomically(path, [&](std::FILE* f) {
+    put(f, "shape,radius,x0,y0,z0,x1,y1,z1,x2,y2,z2,x3,y3,z3\n");
+    for (const Element& e : mesh.elements) {
+      if (!active(mesh, e)) continue;
+      put(f, "%s,%.17g", kShapeNames[static_cast<int>(e.shape) - 1], e.radius);
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 v = k < vertex_count(e.shape) ? e.v[k] : Vec3{};
+        put(f, ",%.17g,%.17g,%.17g", v.x, v.y, v.z);
+      }
+      put(f, "\n");
+    }
+  });
+}
+
+Mesh read_mesh_csv(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  std::istringstream in(text);
+  std::string line;
+  int number_of_line = 0;
+  auto fail = [&](const std::string& what) {
+    throw InputError(path + ":" + std::to_string(number_of_line) + ": " + what);
+  };
+  Mesh mesh;
+  while (std::getline(in, line)) {
+    ++number_of_line;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (number_of_line == 1) {
+      if (line.rfind("shape,radius", 0) != 0) fail("expected the header 'shape,radius,x0,y0,z0,...,x3,y3,z3'");
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    if (fields.size() != 14) fail("expected 14 columns (shape, radius, 4 vertices), got " + std::to_string(fields.size()));
+    Element e;
+    const auto shape = std::find(std::begin(kShapeNames), std::end(kShapeNames), fields[0]);
+    if (shape == std::end(kShapeNames)) fail("unknown shape '" + fields[0] + "'; expected point, segment, triangle or rectangle");
+    e.shape = static_cast<Shape>(1 + (shape - std::begin(kShapeNames)));
+    double values[13];
+    for (int k = 0; k < 13; ++k) {
+      const std::string& f = fields[k + 1];
+      char* end = nullptr;
+      values[k] = std::strtod(f.c_str(), &end);
+      if (f.empty() || *end != '\0' || !std::isfinite(values[k])) fail("malformed number '" + f + "'");
+    }
+    e.radius = values[0];
+    if (e.radius < 0) fail("radius must be >= 0");
+    for (int k = 0; k < 4; ++k) e.v[k] = {values[1 + 3 * k], values[2 + 3 * k], values[3 + 3 * k]};
+    mesh.elements.push_back(e);
+  }
+  if (number_of_line == 0) throw InputError(path + ": empty file: expected the header 'shape,radius,...'");
+  return mesh;
+}
+
+std::vector<std::pair<int, std::string>> numbered_files(const std::string& dir, const std::string& stem,
+                                                        const std::string& ext) {
+  std::vector<std::pair<int, std::string>> out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= stem.size() + ext.size() + 1 || name.rfind(stem, 0) != 0) continue;
+    if (name.compare(name.size() - ext.size() - 1, std::string::npos, "." + ext) != 0) continue;
+    const std::string digits = name.substr(stem.size(), name.size() - stem.size() - ext.size() - 1);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    out.emplace_back(std::atoi(digits.c_str()), entry.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string numbered_name(const std::string& stem, int number, const std::string& ext) {
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%06d", number);
+  return stem + digits + "." + ext;
+}
+
+ParticleColumns::ParticleColumns(const ParticleTable& rows) {
+  for (const ParticleRow& p : rows) {
+    x.push_back(p.x);
+    v.push_back(p.v);
+    R.push_back(p.R);
+    q.push_back(p.q);
+  }
+}
+
+render::FrameInput ParticleColumns::input() const {
+  render::FrameInput f;
+  f.x = x;
+  f.R = R;
+  f.q = q;
+  f.v = v;
+  return f;
+}
+
+namespace {
+std::vector<EventSpec> camera_events(const Scene& scene) {
+  std::vector<EventSpec> out;
+  for (const EventSpec& e : scene.events)
+    if (e.action == EventAction::Camera) out.push_back(e);
+  return out;
+}
+}  // namespace
+
+RunPictures::RunPictures(const std::string& dir, const Scene& scene, std::array<int, 2> size)
+    : dir_(dir),
+      renderer_(picture_settings({scene.camera, scene.render, camera_events(scene)}, scene_defaults(scene), size,
+                                 scene.file)) {
+  write_picture_keys(dir_ + "/render.toml", renderer_.settings());
+}
+
+RunPictures::~RunPictures() = default;  // the worker writes what is queued
+
+namespace {
+std::vector<Element> active_elements(const Mesh& m) {
+  std::vector<Element> out;
+  for (const Element& e : m.elements)
+    if (active(m, e)) out.push_back(e);
+  return out;
+}
+}  // namespace
+
+void RunPictures::resume(const Simulation& sim) {
+  mesh_written_ = active_elements(sim.world().mesh());
+  any_mesh_written_ = !mesh_written_.empty();
+}
+
+void RunPictures::write(int frame, const Simulation& sim) {
+  const World& w = sim.world();
+  // The mesh a re-render needs, whenever it differs from the last one written.
+  std::vector<Element> mesh = active_elements(w.mesh());
+  auto same = [](const Element& a, const Element& b) {
+    return a.shape == b.shape && a.radius == b.radius && a.v[0] == b.v[0] && a.v[1] == b.v[1] && a.v[2] == b.v[2] &&
+           a.v[3] == b.v[3];
+  };
+  const bool changed = mesh.size() != mesh_written_.size() ||
+                       !std::equal(mesh.begin(), mesh.end(), mesh_written_.begin(), same);
+  if ((!any_mesh_written_ && !mesh.empty()) || (any_mesh_written_ && changed)) {
+    write_mesh_csv(dir_ + "/" + numbered_name("mesh", frame, "csv"), w.mesh());
+    mesh_written_ = std::move(mesh);
+    any_mesh_written_ = true;
+  }
+
+  const Particles& p = w.particles();
+  render::FrameInput f;
+  f.x = p.x;
+  f.R = p.R;
+  f.q = p.q;
+  f.v = p.v;
+  f.id = p.id;
+  f.mesh = &w.mesh();
+  f.time = w.time();
+  f.frame = frame;
+  worker_.submit(dir_ + "/" + numbered_name("frame", frame, "png"), renderer_.render(f));
+}
+
+void RunPictures::finish() { worker_.finish(); }
+
+}  // namespace tinydem

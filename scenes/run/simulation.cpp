@@ -1,0 +1,224 @@
+#include "scenes/run/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "solver/timestep.hpp"
+
+namespace tinydem {
+
+std::string Spawner::state() const {
+  std::ostringstream os;
+  os << rng_;
+  return os.str();
+}
+
+bool Spawner::restore(int placed, const std::string& state) {
+  std::istringstream is(state);
+  std::mt19937_64 rng;
+  if (!(is >> rng) || placed < 0 || placed > spec_.count) return false;
+  rng_ = rng;
+  placed_ = placed;
+  return true;
+}
+
+double Spawner::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+
+void Spawner::attempt(World& world) {
+  if (!active_) return;
+  for (int k = 0; k < spec_.rate && !done(); ++k) {
+    const double R = spec_.r_min + (spec_.r_max - spec_.r_min) * uniform();
+    Vec3 x;
+    for (int c = 0; c < 3; ++c) {
+      // Whole sphere inside the box where the box is large enough.
+      const double lo = spec_.box.lo[c] + R, hi = spec_.box.hi[c] - R;
+      x[c] = lo < hi ? lo + (hi - lo) * uniform() : 0.5 * (spec_.box.lo[c] + spec_.box.hi[c]);
+    }
+    if (!world.is_free(x, R)) continue;
+    world.add_particle(x, R, spec_.velocity);
+    ++placed_;
+  }
+}
+
+namespace {
+
+StepEstimates estimate_steps(const Scene& s) {
+  StepEstimates e;
+  e.r_min = std::numeric_limits<double>::infinity();
+  double v_max = 0;
+  for (const ParticleRow& p : s.particles) {
+    e.r_min = std::min(e.r_min, p.R);
+    e.r_max = std::max(e.r_max, p.R);
+    v_max = std::max(v_max, norm(p.v));
+  }
+  for (const SpawnSpec& sp : s.spawns) {
+    e.r_min = std::min(e.r_min, sp.r_min);
+    e.r_max = std::max(e.r_max, sp.r_max);
+    v_max = std::max(v_max, norm(sp.velocity));
+  }
+  if (!std::isfinite(e.r_min)) e.r_min = e.r_max = 0;
+  // Falling the height of the domain is the fastest a particle gets from gravity.
+  const double g = norm(s.gravity);
+  const double height = g > 0 ? std::abs(dot(s.domain.hi - s.domain.lo, (1.0 / g) * s.gravity)) : 0.0;
+  e.impact_speed = std::sqrt(v_max * v_max + 2 * g * height);
+  e.dt = s.dt > 0 ? s.dt : (e.r_min > 0 ? reference_dt(e.r_min, s.material) : 0);
+  if (e.r_min <= 0) return e;
+
+  e.rayleigh = rayleigh_time(e.r_min, s.material);
+  // The shortest contact: the smallest particle on the stiffest partner.
+  const double m = sphere_mass(s.material.density, e.r_min);
+  const bool walls = !s.mesh.elements.empty();
+  const double E_eff = walls ? effective_young(s.material, s.wall) : effective_young(s.material, s.material);
+  const double m_eff = walls ? m : m / 2, R_eff = walls ? e.r_min : e.r_min / 2;
+  if (e.impact_speed > 0) e.contact_time = hertz_contact_time(m_eff, R_eff, E_eff, e.impact_speed);
+
+  auto say = [&](const std::string& text) { e.warnings.push_back(text); };
+  std::ostringstream os;
+  if (e.dt > 0.5 * e.rayleigh) {
+    os << "dt = " << e.dt << " s exceeds half the Rayleigh time (" << e.rayleigh << " s): expect instability";
+    say(os.str());
+    os.str("");
+  }
+  if (e.contact_time > 0 && e.dt > e.contact_time / 10) {
+    os << "dt = " << e.dt << " s resolves the shortest contact (" << e.contact_time << " s at "
+       << e.impact_speed << " m/s) with fewer than 10 steps";
+    say(os.str());
+    os.str("");
+  }
+  if (e.impact_speed * e.dt > 0.2 * e.r_min) {
+    os << "a particle at " << e.impact_speed << " m/s moves " << e.impact_speed * e.dt / e.r_min
+       << " of the smallest radius per step: it may tunnel";
+    say(os.str());
+  }
+  return e;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene) : scene_(scene) {
+  estimates_ = estimate_steps(scene_);
+  WorldConfig c;
+  c.material = scene_.material;
+  c.wall = scene_.wall;
+  c.gravity = scene_.gravity;
+  c.dt = estimates_.dt;
+  c.effects = scene_.effects;
+  c.domain = scene_.domain;
+  c.skin = scene_.skin;
+  c.radius_min = estimates_.r_min;
+  c.radius_max = estimates_.r_max;
+  world_ = std::make_unique<World>(c, scene_.mesh);
+  for (const ParticleRow& p : scene_.particles) world_->add_particle(p.x, p.R, p.v, p.w, p.q);
+  for (const SpawnSpec& sp : scene_.spawns) spawners_.emplace_back(sp);
+  initially_active_.assign(spawners_.size(), true);
+  total_steps_ = estimates_.dt > 0 ? std::max<std::int64_t>(1, std::llround(scene_.duration / estimates_.dt)) : 0;
+  if (estimates_.dt > 0) build_schedule();
+  for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
+  fire_due_events();
+  world_->prepare();
+  if (total_steps_ > 0 && total_steps_ < scene_.frames)
+    estimates_.warnings.push_back("run.frames = " + std::to_string(scene_.frames) + " is more than the " +
+                                  std::to_string(total_steps_) + " steps of the run: frames will repeat");
+}
+
+std::int64_t Simulation::frame_step(int k) const {
+  return static_cast<std::int64_t>((static_cast<__int128>(total_steps_) * k) / scene_.frames);
+}
+
+std::int64_t Simulation::event_step(double t) const {
+  const double steps = t / estimates_.dt;
+  const double nearest = std::round(steps);
+  // A time meant as a whole number of steps fires on that step despite round-off.
+  const std::int64_t n = std::abs(steps - nearest) < 1e-6 ? std::llround(nearest) : std::llround(std::ceil(steps));
+  return std::clamp<std::int64_t>(n, 0, total_steps_);
+}
+
+void Simulation::build_schedule() {
+  for (const EventSpec& e : scene_.events) {
+    ScheduledEvent s{event_step(e.time), e};
+    if (e.action == EventAction::Move && e.duration > 0) {
+      // Scale to the whole number of steps the move lasts, so that it covers
+      // exactly the distance and angle asked for.
+      const std::int64_t steps = std::max<std::int64_t>(1, std::llround(e.duration / estimates_.dt));
+      const double scale = e.duration / (double(steps) * estimates_.dt);
+      s.event.velocity = scale * e.velocity;
+      s.event.angular_velocity = scale * e.angular_velocity;
+      ScheduledEvent stop{s.step + steps, e};
+      stop.event.action = EventAction::Stop;
+      schedule_.push_back(s);
+      schedule_.push_back(stop);
+    } else {
+      schedule_.push_back(s);
+    }
+  }
+  std::stable_sort(schedule_.begin(), schedule_.end(),
+                   [](const ScheduledEvent& a, const ScheduledEvent& b) { return a.step < b.step; });
+  // A spawn whose first event starts it waits for that event.
+  for (std::size_t k = 0; k < spawners_.size(); ++k)
+    for (const ScheduledEvent& s : schedule_)
+      if (s.event.spawn == int(k) &&
+          (s.event.action == EventAction::StartSpawn || s.event.action == EventAction::StopSpawn)) {
+        initially_active_[k] = s.event.action != EventAction::StartSpawn;
+        break;
+      }
+}
+
+void Simulation::sync_events() {
+  const std::int64_t now = world_->step_count();
+  for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
+  next_event_ = 0;
+  // The restored world holds what the events did to the mesh; only the
+  // spawners' flags are not part of it.
+  for (; next_event_ < schedule_.size() && schedule_[next_event_].step <= now; ++next_event_) {
+    const EventSpec& e = schedule_[next_event_].event;
+    if (e.action == EventAction::StartSpawn || e.action == EventAction::StopSpawn)
+      spawners_[e.spawn].set_active(e.action == EventAction::StartSpawn);
+  }
+}
+
+void Simulation::fire(const EventSpec& e) {
+  switch (e.action) {
+    case EventAction::Remove: world_->set_group_active(e.group, false); break;
+    case EventAction::Add: world_->set_group_active(e.group, true); break;
+    case EventAction::Move:
+      if (e.centre) world_->set_group_centre(e.group, *e.centre);
+      world_->set_group_motion(e.group, e.velocity, e.angular_velocity);
+      break;
+    case EventAction::Stop: world_->set_group_motion(e.group, {}, {}); break;
+    case EventAction::StartSpawn: spawners_[e.spawn].set_active(true); break;
+    case EventAction::StopSpawn: spawners_[e.spawn].set_active(false); break;
+    case EventAction::Camera: break;  // the pictures follow the scene's camera events by time
+  }
+}
+
+void Simulation::fire_due_events() {
+  while (next_event_ < schedule_.size() && schedule_[next_event_].step <= world_->step_count())
+    fire(schedule_[next_event_++].event);
+}
+
+void Simulation::advance_to(std::int64_t step) {
+  while (world_->step_count() < step) {
+    fire_due_events();
+    for (Spawner& s : spawners_)
+      if (!s.done()) s.attempt(*world_);
+    world_->step();
+  }
+  fire_due_events();
+}
+
+ParticleTable Simulation::table() const {
+  const Particles& p = world_->particles();
+  std::vector<std::uint32_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+  ParticleTable rows(p.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t i = order[k];
+    rows[k] = {p.x[i], p.R[i], p.v[i], p.q[i], p.w[i]};
+  }
+  return rows;
+}
+
+}  // namespace tinydem

@@ -1,0 +1,97 @@
+// A run of a scene: the World built from it, the spawners that pour
+// particles in, and the schedule of steps and frames.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "solver/world.hpp"
+#include "scenes/files/particle_table.hpp"
+#include "scenes/scene_file/scene.hpp"
+
+namespace tinydem {
+
+// Pours one [[spawn]]'s particles: up to `rate` random attempts per step,
+// each placed only where it overlaps nothing.
+class Spawner {
+ public:
+  explicit Spawner(const SpawnSpec& spec) : spec_(spec), rng_(spec.seed) {}
+  void attempt(World& world);
+  bool done() const { return placed_ >= spec_.count; }
+  // start_spawn / stop_spawn events; a stopped spawner places nothing.
+  void set_active(bool active) { active_ = active; }
+  bool active() const { return active_; }
+  int placed() const { return placed_; }
+
+  // For restart files: the generator's state as text, and back.
+  std::string state() const;
+  bool restore(int placed, const std::string& state);
+
+ private:
+  double uniform();  // in [0, 1), the same on every platform
+  SpawnSpec spec_;
+  std::mt19937_64 rng_;
+  int placed_ = 0;
+  bool active_ = true;
+};
+
+// An event of the scene at the step it fires on; a move with a duration adds
+// the stop that ends it.
+struct ScheduledEvent {
+  std::int64_t step = 0;
+  EventSpec event;
+};
+
+struct StepEstimates {
+  double dt = 0, rayleigh = 0, contact_time = 0, impact_speed = 0;
+  double r_min = 0, r_max = 0;
+  std::vector<std::string> warnings;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  const Scene& scene() const { return scene_; }
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  const StepEstimates& estimates() const { return estimates_; }
+
+  std::int64_t total_steps() const { return total_steps_; }
+  // The step after which frame k (0..frames) is written.
+  std::int64_t frame_step(int k) const;
+  // Steps (with spawning and events) until the world has made `step` steps.
+  // Events due at a step fire before it, and those due at `step` itself fire
+  // before returning, so a frame written then shows them.
+  void advance_to(std::int64_t step);
+  // The step an event at time t fires on: the first step that starts at or after t.
+  std::int64_t event_step(double t) const;
+  const std::vector<ScheduledEvent>& schedule() const { return schedule_; }
+  // After the world and spawners were restored to a later step: marks the
+  // events before it as fired and sets the spawners' start/stop state.
+  void sync_events();
+
+  // The particles in id order, for writers.
+  ParticleTable table() const;
+
+  std::vector<Spawner>& spawners() { return spawners_; }
+  const std::vector<Spawner>& spawners() const { return spawners_; }
+
+ private:
+  Scene scene_;
+  std::unique_ptr<World> world_;
+  std::vector<Spawner> spawners_;
+  void build_schedule();
+  void fire_due_events();
+  void fire(const EventSpec& e);
+
+  StepEstimates estimates_;
+  std::int64_t total_steps_ = 0;
+  std::vector<ScheduledEvent> schedule_;
+  std::size_t next_event_ = 0;
+  std::vector<bool> initially_active_;  // per spawner, before its events
+};
+
+}  // namespace tinydem

@@ -1,0 +1,17 @@
+// Readers of scene-file sections that live in their own files
+// (scenes/scene_file/events.cpp, scenes/scene_file/measures.cpp); read_scene calls them.
+#pragma once
+#include "scenes/scene_file/scene.hpp"
+#include "scenes/scene_file/toml_reader.hpp"
+
+namespace tinydem::scene_toml {
+
+CameraKeys read_camera(const Reader& r, const Section& s);   // scenes/scene_file/read_scene.cpp
+// [[event]] entries, sorted by time (stable); needs the scene's groups and spawns.
+void read_events(const Reader& r, const toml::table& root, Scene& scene);
+// The [[event]] entries of a render.toml: camera events only, no run to check times against.
+std::vector<EventSpec> read_camera_events(const Reader& r, const toml::table& root);
+// [[measure]] entries.
+void read_measures(const Reader& r, const toml::table& root, Scene& scene);
+
+}  // namespace tinydem::scene_toml
