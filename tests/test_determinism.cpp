@@ -12,7 +12,8 @@ using namespace tinydem::test;
 
 namespace {
 
-// The hash of run(2, 0, 1500) below, since the column order of session 7.
+// The hash of run(2, 0, 1500) below. It changes only with a commit that says
+// why (a change of the order of additions, say), never by accident.
 constexpr std::uint64_t kPinnedHash = 0x52c4bd07ede97177;
 
 // A few hundred polydisperse particles falling into a box of mesh walls.

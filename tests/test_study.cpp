@@ -1,4 +1,4 @@
-// The accuracy study (issue 7, docs/accuracy.md): reduced sweeps run in
+// The accuracy study (docs/accuracy.md): reduced sweeps run in
 // process and their physics asserted (orders of convergence, energy drift,
 // no missed contact), and `tinydem study` end to end.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Shared checks of the stability suite (issue 6, "Hard cases stay stable").
+// Shared checks of the stability suite ("Hard cases stay stable", docs/stability.md).
 //
 // A Monitor is sampled between steps and keeps the worst value of every
 // invariant the suite asserts, with the step where it first went wrong:
