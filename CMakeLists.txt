@@ -34,6 +34,7 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)  # Debian: /usr/share/cmake/CLI11, header-only
 
 # solver/: physics only.
 file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
@@ -68,9 +69,12 @@ target_link_libraries(tinydem_mesh_check PUBLIC tinydem_solver PRIVATE CGAL::CGA
 add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
 target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tinydem_mesh_check tomlplusplus::tomlplusplus)
 target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The command line (scenes/cli/) parses its arguments with CLI11; its
+# commands.hpp does not include it, so nothing else needs it.
+target_link_libraries(tinydem_scenes PRIVATE CLI11::CLI11)
 
 add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/cli/main.cpp)
-target_link_libraries(tinydem PRIVATE tinydem_scenes)
+target_link_libraries(tinydem PRIVATE tinydem_scenes CLI11::CLI11)
 
 # tests/ (CTest is included near the top: CGAL's package would otherwise
 # define BUILD_TESTING OFF on a fresh configure, and ctest finds no tests)
@@ -83,6 +87,18 @@ if(TINYDEM_TESTS)
   target_compile_definitions(tinydem_tests PRIVATE TINYDEM_BINARY="$<TARGET_FILE:tinydem>")
   add_dependencies(tinydem_tests tinydem)
   catch_discover_tests(tinydem_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # The figures quoted in the docs (scripts/doc_figures.sh --check): the tables
+  # of docs/accuracy.md against docs/accuracy/*.csv (no runs), and the quick
+  # scenes' figures in docs/scenes.md against this build's runs (35 s of CPU;
+  # named "scene ..." so that the sanitizer build, which skips the scene runs,
+  # skips it too). CMP0110: names with spaces and colons (CMake 3.19 on).
+  if(POLICY CMP0110)
+    cmake_policy(SET CMP0110 NEW)
+  endif()
+  add_test(NAME "docs: the tables of docs/accuracy.md match docs/accuracy/*.csv"
+    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/doc_figures.sh --check --only accuracy)
+  add_test(NAME "scene quick forms: the figures of docs/scenes.md"
+    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/doc_figures.sh --check --only scenes --tinydem $<TARGET_FILE:tinydem>)
 endif()
 
 # bench/: one executable per bench_*.cpp

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages tinydem needs, if any is missing.
 # Sourced by demo.sh and test.sh; safe to run again.
 set -euo pipefail
-packages=(g++ cmake make catch2 libtomlplusplus-dev libcgal-dev libosmesa6-dev libglm-dev libstb-dev
+packages=(g++ cmake make catch2 libtomlplusplus-dev libcli11-dev libcgal-dev libosmesa6-dev libglm-dev libstb-dev
           gnuplot-nox ffmpeg
           clang libclang-rt-14-dev libomp-dev)  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes, OpenMP for clang
 missing=()

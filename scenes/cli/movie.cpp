@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "scenes/cli/commands.hpp"
+#include "scenes/cli/options.hpp"
 #include "scenes/files/input_error.hpp"
 #include "scenes/output/pictures.hpp"
 
@@ -33,29 +34,14 @@ std::string find_on_path(const std::string& program) {
   return {};
 }
 
-}  // namespace
-
-int cli_movie(const Args& args) {
+struct MovieArgs {
   std::string dir, out;
   int fps = 30;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&]() -> const std::string& {
-      if (k + 1 >= args.size()) throw InputError(a + ": expected a value after it");
-      return args[++k];
-    };
-    if (a == "--out") out = value();
-    else if (a == "--fps") {
-      const std::string& v = value();
-      char* end = nullptr;
-      const long f = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || f < 1 || f > 240) throw InputError("--fps: expected an integer in [1, 240], got '" + v + "'");
-      fps = static_cast<int>(f);
-    } else if (!a.empty() && a[0] == '-') throw InputError("movie: unknown option '" + a + "'");
-    else if (dir.empty()) dir = a;
-    else throw InputError("movie: unexpected argument '" + a + "' (one directory)");
-  }
-  if (dir.empty()) throw InputError("movie: expected a directory of frames frame%06d.png");
+};
+
+int movie(const MovieArgs& a) {
+  const std::string& dir = a.dir;
+  const int fps = a.fps;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such directory");
   const auto frames = numbered_files(dir, "frame", "png");
@@ -64,7 +50,7 @@ int cli_movie(const Args& args) {
     if (frames[i].first != frames[i - 1].first + 1)
       throw InputError(dir + ": " + numbered_name("frame", frames[i - 1].first + 1, "png") +
                        " is missing (ffmpeg needs frames numbered without gaps)");
-  if (out.empty()) out = dir + "/movie.mp4";
+  const std::string out = a.out.empty() ? dir + "/movie.mp4" : a.out;
 
   const std::string ffmpeg = find_on_path("ffmpeg");
   if (ffmpeg.empty()) {
@@ -101,6 +87,20 @@ int cli_movie(const Args& args) {
   }
   std::printf("tinydem: %zu frames at %d fps into %s\n", frames.size(), fps, out.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command add_movie(CLI::App& app) {
+  auto a = std::make_shared<MovieArgs>();
+  CLI::App* cmd = app.add_subcommand("movie", "DIR/frame%06d.png into an MP4 (H.264), with ffmpeg");
+  cmd->add_option("DIR", a->dir, "a directory of frames frame%06d.png (tinydem run or tinydem render)");
+  add_integer(*cmd, "--fps", a->fps, 1, 240, "frames per second, 1 to 240 (default 30)")->option_text("F");
+  cmd->add_option("--out", a->out, "the movie (default DIR/movie.mp4)")->option_text("FILE.mp4");
+  cmd->callback([a] {
+    if (a->dir.empty()) throw InputError("expected a directory of frames frame%06d.png");
+  });
+  return [a] { return movie(*a); };
 }
 
 }  // namespace tinydem

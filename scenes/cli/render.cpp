@@ -10,6 +10,7 @@
 
 #include "scenes/files/atomic_file.hpp"
 #include "scenes/cli/commands.hpp"
+#include "scenes/cli/options.hpp"
 #include "scenes/files/input_error.hpp"
 #include "scenes/output/pictures.hpp"
 
@@ -24,25 +25,6 @@ struct RenderArgs {
   std::array<int, 2> size{0, 0};
   std::vector<std::string> overrides;
 };
-
-RenderArgs parse(const Args& args) {
-  RenderArgs r;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&]() -> const std::string& {
-      if (k + 1 >= args.size()) throw InputError(a + ": expected a value after it");
-      return args[++k];
-    };
-    if (a == "--out") r.out = value();
-    else if (a == "--size") r.size = parse_size(a, value());
-    else if (a == "--set") r.overrides.push_back(value());
-    else if (!a.empty() && a[0] == '-') throw InputError("render: unknown option '" + a + "'");
-    else if (r.dir.empty()) r.dir = a;
-    else throw InputError("render: unexpected argument '" + a + "' (one directory)");
-  }
-  if (r.dir.empty()) throw InputError("render: expected the directory of a run (or of CSV frames)");
-  return r;
-}
 
 // The time of each frame: column 1 of energy.csv, one row per frame from 0.
 std::vector<double> frame_times(const std::string& path) {
@@ -68,10 +50,7 @@ std::vector<double> frame_times(const std::string& path) {
   return times;
 }
 
-}  // namespace
-
-int cli_render(const Args& args) {
-  const RenderArgs a = parse(args);
+int render_frames(const RenderArgs& a) {
   std::error_code ec;
   if (!fs::exists(a.dir, ec)) throw InputError(a.dir + ": no such directory");
   if (!fs::is_directory(a.dir, ec)) throw InputError(a.dir + ": not a directory (expected the output directory of a run)");
@@ -117,6 +96,21 @@ int cli_render(const Args& args) {
   std::printf("tinydem: %zu frames drawn, %dx%d, into %s/frame%%06d.png\n", frames.size(), settings.width,
               settings.height, out.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command add_render(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "draw a run's CSV frames DIR/particles%06d.csv again as PNG pictures");
+  cmd->add_option("DIR", a->dir, "the directory of a run (or of CSV frames x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz)");
+  cmd->add_option("--out", a->out, "where the pictures DIR2/frame%06d.png go (default DIR)")->option_text("DIR2");
+  add_size(*cmd, a->size, "the pictures' size in pixels (default: the run's render.size)");
+  add_set(*cmd, a->overrides, "change a key of [camera] or [render], as TOML (repeatable)");
+  cmd->callback([a] {
+    if (a->dir.empty()) throw InputError("expected the directory of a run (or of CSV frames)");
+  });
+  return [a] { return render_frames(*a); };
 }
 
 }  // namespace tinydem

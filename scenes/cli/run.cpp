@@ -1,4 +1,4 @@
-// `tinydem run SCENE --out DIR [--quick] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
+// `tinydem run SCENE [--out DIR] [--quick] [--threads N] [--set section.key=value ...] [--vtk] [--no-render] [--size WxH]`
 // `tinydem run SCENE --resume DIR [...]`: continue an interrupted run from its last complete frame.
 #include <omp.h>
 #include <unistd.h>
@@ -13,6 +13,7 @@
 #include "solver/effects.hpp"
 #include "scenes/files/atomic_file.hpp"
 #include "scenes/cli/commands.hpp"
+#include "scenes/cli/options.hpp"
 #include "scenes/scene_file/builtin_scenes.hpp"
 #include "scenes/output/frame_writer.hpp"
 #include "scenes/files/input_error.hpp"
@@ -29,52 +30,15 @@ namespace {
 
 struct RunArgs {
   std::string scene, out;
-  bool resume = false;              // --resume DIR: continue the run in DIR
+  std::string resume_dir;           // --resume DIR: continue the run in DIR
+  bool resume = false;
   int threads = 0;
   bool vtk = false;
   bool quick = false;               // --quick: the scene's [quick] overrides (a short run)
-  bool render = true;               // DIR/frame%06d.png (pictures.hpp)
+  bool no_render = false;           // no DIR/frame%06d.png (pictures.hpp)
   std::array<int, 2> size{0, 0};    // --size; 0: the scene's render.size
   std::vector<std::string> overrides;
 };
-
-int parse_count(const std::string& flag, const std::string& text, int lo, int hi) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
-    throw InputError(flag + ": expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got '" + text + "'");
-  return static_cast<int>(v);
-}
-
-RunArgs parse(const Args& args) {
-  RunArgs r;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&]() -> const std::string& {
-      if (k + 1 >= args.size()) throw InputError(a + ": expected a value after it");
-      return args[++k];
-    };
-    if (a == "--out" || a == "--resume") {
-      const std::string dir = value();
-      if (!r.out.empty() && r.out != dir) throw InputError(a + ": names another directory than --out/--resume");
-      r.out = dir;
-      r.resume |= a == "--resume";
-    }
-    else if (a == "--threads") r.threads = parse_count(a, value(), 1, 1024);
-    else if (a == "--set") r.overrides.push_back(value());
-    else if (a == "--vtk") r.vtk = true;
-    else if (a == "--quick") r.quick = true;
-    else if (a == "--no-render") r.render = false;
-    else if (a == "--size") r.size = parse_size(a, value());
-    else if (!a.empty() && a[0] == '-') throw InputError("run: unknown option '" + a + "'");
-    else if (r.scene.empty()) r.scene = a;
-    else throw InputError("run: unexpected argument '" + a + "' (one scene per run)");
-  }
-  if (r.scene.empty()) throw InputError("run: expected a scene file or built-in scene name");
-  return r;
-}
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_interrupt(int) { g_interrupted = 1; }
@@ -162,10 +126,7 @@ void check_scene_mesh(const Simulation& sim) {
   if (shown > 3) std::fprintf(stderr, "tinydem: warning: %zu more mesh warnings (tinydem check-mesh lists them)\n", shown - 3);
 }
 
-}  // namespace
-
-int cli_run(const Args& args) {
-  const RunArgs a = parse(args);
+int run(const RunArgs& a) {
   const Scene scene = read_scene(resolve_scene(a.scene), a.overrides, a.quick);
   if (scene.dt <= 0 && scene.particles.empty() && scene.spawns.empty())
     throw InputError(scene.file + ": run.dt: required when the scene has no particles and no [[spawn]]");
@@ -195,7 +156,7 @@ int cli_run(const Args& args) {
   FrameWriter writer(out, a.vtk, a.resume);
   Measurements measures(out, sim, a.resume);
   std::unique_ptr<RunPictures> pictures;  // rendered after each CSV frame, encoded on a worker thread
-  if (a.render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
+  if (!a.no_render) pictures = std::make_unique<RunPictures>(out, scene, a.size);
   if (a.resume) {
     writer.resume(first);
     measures.resume(sim.frame_step(first));
@@ -264,6 +225,32 @@ int cli_run(const Args& args) {
     std::printf("tinydem: %s %s = %.6g %s\n", r.measure.c_str(), r.quantity.c_str(), r.value, r.unit.c_str());
   if (!measures.empty()) std::printf("tinydem: measures in %s/summary.csv\n", out.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command add_run(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "run a scene: CSV frames, pictures, measures, a restart file");
+  cmd->add_option("SCENE", a->scene, "a scene file or a built-in scene name (tinydem scenes lists them)");
+  cmd->add_option("--out", a->out, "the output directory (default out/<scene name>)")->option_text("DIR");
+  cmd->add_option("--resume", a->resume_dir, "continue the interrupted run in DIR from its last complete frame")
+      ->option_text("DIR");
+  cmd->add_flag("--quick", a->quick, "the scene's [quick] settings: a short run");
+  add_integer(*cmd, "--threads", a->threads, 1, 1024, "solver threads, 1 to 1024 (default: OpenMP's)");
+  add_set(*cmd, a->overrides, "change a key of the scene, as TOML (repeatable)");
+  cmd->add_flag("--vtk", a->vtk, "VTK files too: DIR/particles%06d.vtp and particles.pvd");
+  cmd->add_flag("--no-render", a->no_render, "no pictures DIR/frame%06d.png, CSV only");
+  add_size(*cmd, a->size, "the pictures' size in pixels (default: the scene's render.size)");
+  cmd->callback([a] {  // what needs more than one option
+    if (a->scene.empty()) throw InputError("expected a scene file or built-in scene name");
+    if (!a->resume_dir.empty() && !a->out.empty() && a->out != a->resume_dir)
+      throw InputError("--resume: names another directory ('" + a->resume_dir + "') than --out ('" + a->out +
+                       "'); give one, or both the same");
+    a->resume = !a->resume_dir.empty();
+    if (a->resume) a->out = a->resume_dir;
+  });
+  return [a] { return run(*a); };
 }
 
 }  // namespace tinydem

@@ -5,6 +5,8 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,40 +26,6 @@ struct StudyArgs {
   study::Options options;
   std::vector<std::string> only;
 };
-
-StudyArgs parse(const Args& args) {
-  StudyArgs a;
-  const std::vector<std::string>& names = study::sweep_names();
-  std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ",") + n;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& w = args[k];
-    auto value = [&]() -> const std::string& {
-      if (k + 1 >= args.size() || args[k + 1].empty()) throw InputError("study: " + w + ": expected a value after it");
-      return args[++k];
-    };
-    if (w == "--out") {
-      a.out = value();
-    } else if (w == "--quick") {
-      a.options.quick = true;
-    } else if (w == "--only") {
-      const std::string list = value();
-      std::size_t start = 0;
-      while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string name = list.substr(start, comma - start);
-        if (std::find(names.begin(), names.end(), name) == names.end())
-          throw InputError("study: --only: unknown sweep '" + name + "'; expected a comma-separated list of " + known);
-        if (std::find(a.only.begin(), a.only.end(), name) == a.only.end()) a.only.push_back(name);
-        start = comma + 1;
-      }
-    } else {
-      throw InputError("study: unknown argument '" + w + "'; expected --out DIR, --quick or --only " + known);
-    }
-  }
-  if (a.only.empty()) a.only = names;
-  return a;
-}
 
 std::string clock_text(double s) {
   char t[32];
@@ -97,10 +65,7 @@ class Bar {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace
-
-int cli_study(const Args& args) {
-  const StudyArgs a = parse(args);
+int study_run(const StudyArgs& a) {
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec || !std::filesystem::is_directory(a.out))
@@ -161,6 +126,36 @@ int cli_study(const Args& args) {
   std::printf("tinydem: study: %zu files in %s (findings in %s)\n", out.files.size() + 1, a.out.c_str(),
               summary.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command add_study(CLI::App& app) {
+  auto a = std::make_shared<StudyArgs>();
+  const std::vector<std::string>& names = study::sweep_names();
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ",") + n;
+  auto is_sweep = [names, known](std::string& name) -> std::string {
+    if (std::find(names.begin(), names.end(), name) != names.end()) return {};
+    return "unknown sweep '" + name + "'; expected a comma-separated list of " + known;
+  };
+  CLI::App* cmd = app.add_subcommand("study", "accuracy against cost: CSV tables and PNG plots (docs/accuracy.md)");
+  cmd->add_option("--out", a->out, "the output directory (default out/study)")->option_text("DIR");
+  cmd->add_flag("--quick", a->options.quick, "shorter sweeps (tests, CI)");
+  cmd->add_option("--only", a->only, "only these sweeps (default all: " + known + ")")
+      ->option_text("NAME,...")
+      ->delimiter(',')
+      ->take_all()
+      ->allow_extra_args(false)
+      ->check(CLI::Validator(is_sweep, ""));
+  cmd->callback([a, names] {
+    if (a->out.empty()) throw InputError("--out: expected a value after it");
+    std::vector<std::string> only;  // each once, in the order given
+    for (const std::string& n : a->only)
+      if (std::find(only.begin(), only.end(), n) == only.end()) only.push_back(n);
+    a->only = only.empty() ? names : only;
+  });
+  return [a] { return study_run(*a); };
 }
 
 }  // namespace tinydem
