@@ -300,8 +300,8 @@ TEST_CASE("effects are canonicalised", "[scene]") {
   const std::string viscous = "viscosity = 0.01\n";
   const std::string plate = "[[mesh]]\nshape = \"point\"\npoints = [[0, 0, 0]]\nradius = 0.1\n";
 
-  // Rolling and twisting need rotation.
-  CHECK(effects("effects = [\"rolling\", \"sliding\", \"twisting\"]\n", "") == kSliding);
+  // Rolling and twisting need rotation: naming them without it is refused.
+  CHECK_THROWS_AS(effects("effects = [\"rolling\", \"sliding\", \"twisting\"]\n", ""), InputError);
   // Drag is dropped when the viscosity is 0, kept otherwise.
   CHECK(effects("effects = [\"drag\"]\n", "") == 0u);
   CHECK(effects("effects = [\"drag\"]\n", viscous) == kDrag);

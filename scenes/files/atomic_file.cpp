@@ -1,16 +1,19 @@
 // Whole-file reads and atomic writes (see atomic_file.hpp).
 #include "scenes/files/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdarg>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <stdexcept>
 #include <system_error>
+
+#include "scenes/files/input_error.hpp"
 
 namespace tinydem {
 namespace {
@@ -32,10 +35,6 @@ int flush_and_close(std::FILE* f) {
   if (std::fclose(f) != 0 && err == 0) err = last_error();
   return err;
 }
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
 
 }  // namespace
 
@@ -74,20 +73,78 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   }
 }
 
-std::string read_file(const std::string& path) {
-  const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw file_error(path, "cannot open", errno);
+namespace {
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+std::string size_text(std::uintmax_t bytes) {
+  char text[64];
+  if (bytes >= (std::uintmax_t(1) << 30) && bytes % (std::uintmax_t(1) << 30) == 0)
+    std::snprintf(text, sizeof text, "%ju GiB", bytes >> 30);
+  else if (bytes >= (std::uintmax_t(1) << 20) && bytes % (std::uintmax_t(1) << 20) == 0)
+    std::snprintf(text, sizeof text, "%ju MiB", bytes >> 20);
+  else
+    std::snprintf(text, sizeof text, "%ju bytes", bytes);
+  return text;
+}
+
+// Why a file of this mode and size is refused, or "".
+std::string problem(const struct stat& st, std::uintmax_t max_bytes) {
+  if (!S_ISREG(st.st_mode)) return std::string("not a regular file (") + file_kind(st.st_mode) + "); expected a file";
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
+    return "larger than " + size_text(max_bytes) + " (" + size_text(static_cast<std::uintmax_t>(st.st_size)) +
+           "), the most an input file may have";
+  return {};
+}
+
+struct FdCloser {
+  int fd;
+  ~FdCloser() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return problem(st, max_bytes);
+}
+
+std::string read_file(const std::string& path, std::uintmax_t max_bytes) {
+  // Looked at before it is opened: opening a FIFO blocks until a writer comes.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw file_error(path, "cannot open", errno);
+  if (S_ISDIR(st.st_mode)) throw file_error(path, "cannot read", EISDIR);  // as reading it would say
+  if (const std::string why = problem(st, max_bytes); !why.empty()) throw InputError(path + ": " + why);
+  // O_NONBLOCK: should the path be swapped for a FIFO after the look, open
+  // returns at once (and fstat refuses it); a regular file ignores the flag.
+  const FdCloser f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) throw file_error(path, "cannot open", errno);
+  if (::fstat(f.fd, &st) != 0) throw file_error(path, "cannot read", errno);
+  if (const std::string why = problem(st, max_bytes); !why.empty()) throw InputError(path + ": " + why);
   std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));
   char buffer[1 << 16];
-  std::size_t n;
-  int err;
-  do {  // a short count means end of file or an error
-    errno = 0;
-    n = std::fread(buffer, 1, sizeof buffer, f.get());
-    err = last_error();
-    text.append(buffer, n);
-  } while (n == sizeof buffer);
-  if (std::ferror(f.get())) throw file_error(path, "cannot read", err);
+  for (;;) {
+    const ssize_t n = ::read(f.fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw file_error(path, "cannot read", errno);
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes)  // it grew while being read
+      throw InputError(path + ": larger than " + size_text(max_bytes) + ", the most an input file may have");
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
   return text;
 }
 

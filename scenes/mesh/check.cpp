@@ -12,8 +12,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <set>
+#include <tuple>
 #include <vector>
 #include <utility>
 
@@ -164,16 +166,60 @@ bool triangles_cross(const Vertices& pts, const Tri& a, const Tri& b) {
   return CGAL::do_intersect(ta, tb);
 }
 
-// Element pairs (first < second) of one group whose faces cross.
-std::set<std::pair<std::size_t, std::size_t>> crossing_elements(const Vertices& pts, const std::vector<Face>& faces) {
+// Pairs of elements (first < second) of one group whose faces cross, or
+// coincide (a face repeated, with the same vertices). Their number is counted
+// in full, but only the kMaxSelfIntersectionsListed first (by element index)
+// are kept, and the search stops after a budget of candidate pairs (faces
+// whose bounding boxes overlap: linear in the faces of any sane mesh, the
+// square of them for a pile of faces on top of each other): memory and time
+// stay bounded whatever the mesh.
+struct Crossings {
+  std::set<std::tuple<std::size_t, std::size_t, bool>> kept;  // the first kMaxSelfIntersectionsListed; true: coincide
+  std::size_t count = 0;                               // all found
+  std::size_t candidates = 0;                          // box pairs examined
+  bool stopped = false;                                // the budget ran out: count is a lower bound
+
+  void add(std::size_t a, std::size_t b, bool coincide = false) {
+    ++count;
+    kept.insert({std::min(a, b), std::max(a, b), coincide});
+    if (kept.size() > kMaxSelfIntersectionsListed) kept.erase(std::prev(kept.end()));
+  }
+};
+
+struct BudgetSpent {};  // thrown out of CGAL's box intersection to stop it
+
+Crossings crossing_elements(const Vertices& pts, const std::vector<Face>& faces, std::size_t budget) {
+  Crossings out;
+  // A face with the same vertices as one before it is a duplicate: reported
+  // against its first copy, and left out of the search (a thousand copies of
+  // a face would otherwise make half a million pairs).
+  std::map<std::array<std::size_t, 5>, std::size_t> seen;  // n, sorted vertex ids -> first face's element
+  std::vector<bool> duplicate(faces.size(), false);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const Face& f = faces[k];
+    std::array<std::size_t, 5> key{static_cast<std::size_t>(f.n), f.v[0], f.v[1], f.v[2], f.n == 4 ? f.v[3] : 0};
+    std::sort(key.begin() + 1, key.begin() + 1 + f.n);
+    const auto [it, fresh] = seen.emplace(key, f.element);
+    if (!fresh) {
+      duplicate[k] = true;
+      out.add(it->second, f.element, true);
+    }
+  }
   std::vector<Tri> tris;
+  std::vector<std::array<std::size_t, 2>> tris_of;  // per tri: the tris of its element (SIZE_MAX: none)
   auto add_tri = [&](std::size_t element, std::size_t a, std::size_t b, std::size_t c) {
     // Merged vertices may make a near-degenerate face collinear; CGAL's triangle tests expect none.
     if (!CGAL::collinear(point(pts[a]), point(pts[b]), point(pts[c]))) tris.push_back({element, {a, b, c}});
   };
-  for (const Face& f : faces) {
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    if (duplicate[k]) continue;
+    const Face& f = faces[k];
+    const std::size_t first = tris.size();
     add_tri(f.element, f.v[0], f.v[1], f.v[2]);
     if (f.n == 4) add_tri(f.element, f.v[0], f.v[2], f.v[3]);
+    const std::array<std::size_t, 2> own{first < tris.size() ? first : SIZE_MAX,
+                                         first + 1 < tris.size() ? first + 1 : SIZE_MAX};
+    tris_of.resize(tris.size(), own);
   }
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
   std::vector<Box> boxes;
@@ -182,13 +228,27 @@ std::set<std::pair<std::size_t, std::size_t>> crossing_elements(const Vertices& 
     for (std::size_t v : tris[k].v) b += point(pts[v]).bbox();
     boxes.emplace_back(b, k);
   }
-  std::set<std::pair<std::size_t, std::size_t>> pairs;
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
-    const Tri &a = tris[x.info()], &b = tris[y.info()];
-    if (a.element != b.element && triangles_cross(pts, a, b))
-      pairs.insert(std::minmax(a.element, b.element));
-  });
-  return pairs;
+  try {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+      if (++out.candidates > budget) throw BudgetSpent{};
+      std::size_t i = x.info(), j = y.info();
+      const Tri &a = tris[i], &b = tris[j];
+      if (a.element == b.element || !triangles_cross(pts, a, b)) return;
+      // Two rectangles (two triangles each) may cross in up to four pairs of
+      // triangles: the pair of elements counts at the first of them that crosses.
+      if (a.element > b.element) std::swap(i, j);
+      for (std::size_t i2 : tris_of[i])
+        for (std::size_t j2 : tris_of[j]) {
+          if (i2 == SIZE_MAX || j2 == SIZE_MAX) continue;
+          if (std::make_pair(i2, j2) >= std::make_pair(i, j)) continue;
+          if (triangles_cross(pts, tris[i2], tris[j2])) return;
+        }
+      out.add(a.element, b.element);
+    });
+  } catch (const BudgetSpent&) {
+    out.stopped = true;
+  }
+  return out;
 }
 
 // --- orientation ---
@@ -337,8 +397,23 @@ MeshReport check_mesh(const std::vector<Element>& elements, std::size_t group_co
 
   for (std::size_t g = 0; g < group_count; ++g) {
     r.group[g].faces = faces[g].size();
-    for (const auto& [a, b] : crossing_elements(pts, faces[g]))
-      add(r.errors, "self_intersection", a, "the faces cross or overlap (group " + std::to_string(g) + ")", b);
+    // Candidate pairs: plenty for any mesh whose faces do not pile up, at most
+    // seconds for one that does.
+    const std::size_t budget = std::max<std::size_t>(kSelfIntersectionBudget, 64 * faces[g].size());
+    const Crossings c = crossing_elements(pts, faces[g], budget);
+    for (const auto& [a, b, coincide] : c.kept)
+      add(r.errors, "self_intersection", a,
+          std::string(coincide ? "the faces coincide (the same vertices: a face repeated)" : "the faces cross or overlap") +
+              " (group " + std::to_string(g) + ")",
+          b);
+    r.group[g].self_intersections = c.count;
+    r.self_intersections_not_listed += c.count - c.kept.size();
+    if (c.stopped)
+      add(r.warnings, "self_intersection", faces[g].front().element,
+          "the search for crossing faces in group " + std::to_string(g) + " stopped after " +
+              std::to_string(budget) + " pairs of faces whose bounding boxes overlap, with " +
+              std::to_string(c.count) + " crossing pairs found: there may be more");
+    r.group[g].self_intersections_complete = !c.stopped;
     check_orientation(pts, faces[g], r.group[g], r);
   }
   return r;

@@ -35,7 +35,18 @@ struct GroupSummary {
   bool consistent = true;              // every edge of two faces is traversed in opposite directions
   double volume = 0;                   // m^3, signed, of the closed pieces with their majority orientation
                                        // (> 0: normals point outward)
+  std::size_t self_intersections = 0;  // pairs of faces that cross or overlap, all of them (a face repeated
+                                       // with the same vertices counts once, against its first copy);
+                                       // MeshReport::errors lists the first kMaxSelfIntersectionsListed
+  bool self_intersections_complete = true;  // false: the search ran out of its budget (a warning says so),
+                                            // self_intersections is a lower bound
 };
+
+// Bounds that keep the check of any mesh small: self-intersections kept per
+// group (the rest only counted), and the candidate pairs of faces (bounding
+// boxes overlapping) examined per group, at least this many and 64 per face.
+constexpr std::size_t kMaxSelfIntersectionsListed = 100;
+constexpr std::size_t kSelfIntersectionBudget = 20'000'000;
 
 struct MeshReport {
   std::size_t points = 0, segments = 0, triangles = 0, rectangles = 0;
@@ -44,6 +55,7 @@ struct MeshReport {
   std::vector<GroupSummary> group;     // one per group
   std::vector<MeshProblem> errors;     // stop a run unless accepted
   std::vector<MeshProblem> warnings;   // printed only
+  std::size_t self_intersections_not_listed = 0;  // found but not in errors (beyond the first of each group)
 };
 
 // Groups are 0 .. group_count - 1; an element outside them is an error.

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/files/atomic_file.hpp"
 #include "scenes/files/input_error.hpp"
 #include "scenes/mesh/readers.hpp"
 #include "scenes/mesh/read_mesh.hpp"
@@ -30,15 +31,19 @@ using mesh_io::lower;
 using mesh_io::parse_double;
 using mesh_io::parse_integer;
 
+// The whole file: at most 1 GiB, and only a regular file (read_file refuses
+// a FIFO, which would block, and a device such as /dev/zero, which never ends).
 std::string read_all(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file for reading");
-  std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return data;
+  try {
+    return read_file(path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // cannot open or read: one line naming the file
+    throw InputError(e.what());
+  }
 }
 
 // --- OFF ---

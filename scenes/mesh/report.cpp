@@ -52,13 +52,16 @@ std::string ranges(const std::vector<std::size_t>& k) {
 
 // Problems of one face that say the same thing as the one before (thin faces
 // of one radius, say) share a line: "faces 0-11: thin: ...".
-void list(std::string& out, const char* label, const std::vector<MeshProblem>& problems, std::size_t max_listed) {
+// not_listed: self-intersections found but not kept in problems (counted only).
+void list(std::string& out, const char* label, const std::vector<MeshProblem>& problems, std::size_t max_listed,
+          std::size_t not_listed = 0) {
   if (problems.empty()) return;
   std::map<std::string, std::size_t> kinds;
   for (const MeshProblem& p : problems) ++kinds[p.kind];
+  if (not_listed > 0) kinds["self_intersection"] += not_listed;
   std::string counts;
   for (const auto& [kind, n] : kinds) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
-  out += std::string(label) + ": " + std::to_string(problems.size()) + " (" + counts + ")\n";
+  out += std::string(label) + ": " + std::to_string(problems.size() + not_listed) + " (" + counts + ")\n";
   std::size_t lines = 0, k = 0;
   for (; k < problems.size() && lines < max_listed; ++lines) {
     const MeshProblem& p = problems[k];
@@ -71,7 +74,8 @@ void list(std::string& out, const char* label, const std::vector<MeshProblem>& p
     if (faces.size() == 1) out += "  " + format_problem(p) + "\n";
     else out += "  faces " + ranges(faces) + ": " + p.kind + ": " + p.what + "\n";
   }
-  if (k < problems.size()) out += "  ... and " + std::to_string(problems.size() - k) + " more\n";
+  if (k < problems.size() || not_listed > 0)
+    out += "  ... and " + std::to_string(problems.size() - k + not_listed) + " more\n";
 }
 
 }  // namespace
@@ -91,7 +95,7 @@ std::string format_report(const MeshReport& r, const std::string& title, const s
   out += "bounds: " + point(r.bounds.lo) + " to " + point(r.bounds.hi) + " m\n";
   for (std::size_t g = 0; g < r.group.size(); ++g)
     out += group_line(r.group[g], g < group_names.size() ? group_names[g] : "group " + std::to_string(g)) + "\n";
-  list(out, "errors", r.errors, max_listed);
+  list(out, "errors", r.errors, max_listed, r.self_intersections_not_listed);
   list(out, "warnings", r.warnings, max_listed);
   if (r.errors.empty()) out += r.warnings.empty() ? "ok: no errors, no warnings\n" : "ok: no errors\n";
   return out;

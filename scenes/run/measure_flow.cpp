@@ -28,6 +28,10 @@ class FlowProbe : public Probe {
   // The rate is fitted while the passed mass grows from 20% to 80% of its
   // largest value (the first discharge, if a flip starts another), and
   // separately over each half of that window: equal halves mean a steady flow.
+  // A quantity that is undefined has no row: first_passage when nothing has
+  // passed, a rate whose window holds fewer than two samples (nothing passed,
+  // or the mass jumped across the window between two samples: sample more
+  // often, with more frames or the measure's interval).
   std::vector<SummaryRow> summarize(const std::vector<std::vector<double>>& rows, const Simulation&) const override {
     double first = std::numeric_limits<double>::quiet_NaN(), peak = 0, peak_count = 0;
     std::size_t peak_row = 0;
@@ -46,14 +50,17 @@ class FlowProbe : public Probe {
           t.push_back(rows[k][1]);
           m.push_back(rows[k][3]);
         }
-      return least_squares_slope(t, m);
+      return peak > 0 ? least_squares_slope(t, m) : std::numeric_limits<double>::quiet_NaN();
     };
-    return {{"", "passed", peak_count, "particles"},
-            {"", "passed_mass", peak, "kg"},
-            {"", "first_passage", first, "s"},
-            {"", "rate", fit(0.2, 0.8), "kg/s"},
-            {"", "rate_early", fit(0.2, 0.5), "kg/s"},
-            {"", "rate_late", fit(0.5, 0.8), "kg/s"}};
+    std::vector<SummaryRow> out = {{"", "passed", peak_count, "particles"}, {"", "passed_mass", peak, "kg"}};
+    auto add = [&](const char* quantity, double value, const char* unit) {
+      if (std::isfinite(value)) out.push_back({"", quantity, value, unit});
+    };
+    add("first_passage", first, "s");
+    add("rate", fit(0.2, 0.8), "kg/s");
+    add("rate_early", fit(0.2, 0.5), "kg/s");
+    add("rate_late", fit(0.5, 0.8), "kg/s");
+    return out;
   }
 
  private:

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "solver/timestep.hpp"
+#include "scenes/files/input_error.hpp"
 
 namespace tinydem {
 
@@ -95,10 +96,39 @@ StepEstimates estimate_steps(const Scene& s) {
   return e;
 }
 
+// Once dt is known (the reference step depends on the particles): a step
+// longer than a frame interval runs past the end of the run, and more frames
+// than steps would share steps (a billion frames of a 1000-step run are
+// written without end). Both are input errors, raised before the World is
+// built; the scene reader refuses an explicit run.dt like this already, with
+// its line.
+void check_frames(const Scene& s, const StepEstimates& e) {
+  if (!(e.dt > 0) || s.frames <= 0) return;
+  const double interval = s.duration / s.frames;
+  const std::int64_t steps = std::max<std::int64_t>(1, std::llround(s.duration / e.dt));
+  std::ostringstream os;
+  os << s.file << ": ";
+  const std::string step = s.dt > 0 ? "run.dt" : "the reference step (run.dt omitted)";
+  if (s.frames > steps) {
+    os << "run.frames: " << s.frames << " frames are more than the " << steps << " steps of the run (run.duration "
+       << s.duration << " s with " << step << " of " << e.dt << " s): frames would share steps; expected run.frames <= "
+       << steps;
+    throw InputError(os.str());
+  }
+  if (e.dt > interval * (1 + 1e-9)) {
+    os << (s.dt > 0 ? "run.dt: " : "run.frames: the reference step (run.dt omitted) of ") << e.dt
+       << " s is longer than one frame interval (run.duration / run.frames = " << s.duration << " s / " << s.frames
+       << " = " << interval << " s): the run would overshoot its end; expected run.dt <= " << interval
+       << " s, or run.duration >= " << e.dt * s.frames << " s";
+    throw InputError(os.str());
+  }
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene) : scene_(scene) {
   estimates_ = estimate_steps(scene_);
+  check_frames(scene_, estimates_);
   WorldConfig c;
   c.material = scene_.material;
   c.wall = scene_.wall;
@@ -118,9 +148,6 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
   fire_due_events();
   world_->prepare();
-  if (total_steps_ > 0 && total_steps_ < scene_.frames)
-    estimates_.warnings.push_back("run.frames = " + std::to_string(scene_.frames) + " is more than the " +
-                                  std::to_string(total_steps_) + " steps of the run: frames will repeat");
 }
 
 std::int64_t Simulation::frame_step(int k) const {

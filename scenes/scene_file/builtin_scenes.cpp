@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scenes/files/atomic_file.hpp"
 #include "scenes/files/input_error.hpp"
 
 namespace tinydem {
@@ -36,7 +37,12 @@ std::string builtin_scene_summary(const std::string& name) {
 }
 
 std::string resolve_scene(const std::string& name_or_path) {
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  std::error_code ec;
+  if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
+  // A FIFO or a device is refused as read_scene would, not taken for a name.
+  if (fs::exists(name_or_path, ec) && !fs::is_directory(name_or_path, ec))
+    if (const std::string why = input_file_problem(name_or_path); !why.empty())
+      throw InputError(name_or_path + ": " + why);
   const fs::path builtin = fs::path(builtin_scenes_dir()) / (name_or_path + ".toml");
   if (name_or_path.find('/') == std::string::npos && fs::exists(builtin)) return builtin.string();
   std::string known;

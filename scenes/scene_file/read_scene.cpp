@@ -144,6 +144,8 @@ void check_readable(const Reader& r, const toml::node& n, const std::string& key
   std::error_code ec;
   if (!fs::exists(path, ec)) r.fail(&n, key, "no such file '" + path + "'");
   if (fs::is_directory(path, ec)) r.fail(&n, key, "'" + path + "' is a directory, expected a file");
+  // Before opening it: a FIFO would block the open, a device never ends.
+  if (const std::string why = input_file_problem(path); !why.empty()) r.fail(&n, key, "'" + path + "': " + why);
   if (!std::ifstream(path)) r.fail(&n, key, "cannot read '" + path + "'");
 }
 
@@ -544,6 +546,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   scene.wall = read_wall(r, table_section(r, root, "wall_material", false), scene.material);
 
   for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s));
+  const std::size_t particle_entries = scene.particles.size();
   if (particles_file) read_particles_file(r, *particles_file, scene);
   for (const Section& s : entries(r, root, "spawn")) {
     scene.spawns.push_back(read_spawn(r, s));
@@ -556,6 +559,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto s = table_section(r, root, "render", false)) scene.render = read_render(r, *s);
   read_events(r, root, scene);
   read_measures(r, root, scene);
+  validate_scene(r, root, scene, particle_entries);
 
   if (!scene.mesh.elements.empty()) scene.effects |= kMesh;
   if (scene.material.viscosity == 0) scene.effects &= ~kDrag;  // drag with eta = 0 would cost and do nothing

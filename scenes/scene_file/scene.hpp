@@ -106,6 +106,11 @@ struct Scene {
 
   CameraKeys camera;        // [camera]
   RenderKeys render;        // [render]
+
+  // What the scene sets but the run will not use (a friction coefficient of
+  // an effect that is off), one line each naming the file, line and key;
+  // the command line prints each as "tinydem: warning: <line>".
+  std::vector<std::string> warnings;
 };
 
 // Reads and validates a scene file. overrides are "section.key=value" strings

@@ -1,5 +1,6 @@
 // Readers of scene-file sections that live in their own files
-// (scenes/scene_file/events.cpp, scenes/scene_file/measures.cpp); read_scene calls them.
+// (scenes/scene_file/events.cpp, scenes/scene_file/measures.cpp, scenes/scene_file/validate.cpp);
+// read_scene calls them.
 #pragma once
 #include "scenes/scene_file/scene.hpp"
 #include "scenes/scene_file/toml_reader.hpp"
@@ -13,5 +14,12 @@ void read_events(const Reader& r, const toml::table& root, Scene& scene);
 std::vector<EventSpec> read_camera_events(const Reader& r, const toml::table& root);
 // [[measure]] entries.
 void read_measures(const Reader& r, const toml::table& root, Scene& scene);
+// The scene as a whole, once every section is read and before the effects are
+// made canonical (scenes/scene_file/validate.cpp): particles inside the domain and
+// not deep inside each other, spawns that fit, a time step within a frame,
+// rolling and twisting only with rotation; adds scene.warnings (coefficients
+// of effects that are off). particle_entries: how many of scene.particles
+// are [[particle]] entries (the rest are rows of run.particles_file).
+void validate_scene(const Reader& r, const toml::table& root, Scene& scene, std::size_t particle_entries);
 
 }  // namespace tinydem::scene_toml

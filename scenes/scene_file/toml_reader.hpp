@@ -19,6 +19,7 @@
 
 #include "solver/effects.hpp"
 #include "solver/vec3.hpp"
+#include "scenes/files/atomic_file.hpp"
 #include "scenes/files/input_error.hpp"
 
 namespace tinydem::scene_toml {
@@ -106,10 +107,14 @@ class Reader {
     std::error_code ec;
     if (!fs::exists(file_, ec)) throw InputError(file_ + ": no such file");
     if (fs::is_directory(file_, ec)) throw InputError(file_ + ": is a directory, expected a scene file");
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) throw InputError(file_ + ": cannot open the file for reading");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) throw InputError(file_ + ": cannot read the file");
+    std::string text;  // at most 1 GiB, of a regular file only (no FIFO, no /dev/zero)
+    try {
+      text = read_file(file_);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // "<file>: cannot open: <strerror>"
+      throw InputError(e.what());
+    }
 
     toml::table root;
     try {
