@@ -35,8 +35,8 @@ find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
-# solver/: physics only.
-file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
+# solver/: the model; solver/fast/: the speed machinery (see solver/README.md).
+file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/fast/*.cpp)
 add_library(tinydem_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(tinydem_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "../solver/mesh.hpp"
-#include "../solver/quat.hpp"
-#include "../solver/vec3.hpp"
+#include "solver/mesh.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem::render {
 

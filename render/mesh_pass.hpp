@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "../solver/mesh.hpp"
+#include "solver/mesh.hpp"
 #include "eye_uniforms.hpp"
 
 namespace tinydem::render {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "../solver/vec3.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem::render {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "../solver/quat.hpp"
+#include "solver/quat.hpp"
 
 namespace tinydem::geometry {
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "../solver/effects.hpp"
+#include "solver/effects.hpp"
 #include "atomic_file.hpp"
 #include "cli.hpp"
 #include "frame_writer.hpp"

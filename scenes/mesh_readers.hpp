@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "../solver/mesh.hpp"
+#include "solver/mesh.hpp"
 #include "input_error.hpp"
 
 namespace tinydem::mesh_io {

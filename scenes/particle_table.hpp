@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "../solver/quat.hpp"
-#include "../solver/vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

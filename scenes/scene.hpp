@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "../solver/material.hpp"
-#include "../solver/mesh.hpp"
+#include "solver/material.hpp"
+#include "solver/mesh.hpp"
 #include "particle_table.hpp"
 
 namespace tinydem {

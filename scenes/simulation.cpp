@@ -5,7 +5,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "../solver/timestep.hpp"
+#include "solver/timestep.hpp"
 
 namespace tinydem {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "../solver/world.hpp"
+#include "solver/world.hpp"
 #include "particle_table.hpp"
 #include "scene.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../solver/timestep.hpp"
+#include "solver/timestep.hpp"
 #include "study_worlds.hpp"
 
 namespace tinydem::study {

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "../solver/effects.hpp"
-#include "../solver/material.hpp"
-#include "../solver/world.hpp"
+#include "solver/effects.hpp"
+#include "solver/material.hpp"
+#include "solver/world.hpp"
 #include "study_progress.hpp"
 
 namespace tinydem::study {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../solver/timestep.hpp"
-#include "../solver/world.hpp"
+#include "solver/timestep.hpp"
+#include "solver/world.hpp"
 #include "study_worlds.hpp"
 
 namespace tinydem::study {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "../solver/particles.hpp"
-#include "../solver/timestep.hpp"
-#include "../solver/world.hpp"
+#include "solver/particles.hpp"
+#include "solver/timestep.hpp"
+#include "solver/world.hpp"
 
 namespace tinydem::study {
 

@@ -4,8 +4,8 @@
 #pragma once
 #include <cstdint>
 
-#include "../solver/effects.hpp"
-#include "../solver/material.hpp"
+#include "solver/effects.hpp"
+#include "solver/material.hpp"
 
 namespace tinydem::study {
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <tuple>
 
-#include "../solver/effects.hpp"
+#include "solver/effects.hpp"
 #include "cli.hpp"
 #include "study_worlds.hpp"
 

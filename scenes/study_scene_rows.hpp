@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "../solver/vec3.hpp"
+#include "solver/vec3.hpp"
 #include "simulation.hpp"
 #include "study_scene_run.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "../solver/timestep.hpp"
+#include "solver/timestep.hpp"
 #include "study_bed.hpp"
 #include "study_box.hpp"
 #include "study_impact.hpp"

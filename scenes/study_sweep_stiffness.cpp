@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "../solver/timestep.hpp"
+#include "solver/timestep.hpp"
 #include "study_bed.hpp"
 #include "study_plot.hpp"
 #include "study_sweeps.hpp"

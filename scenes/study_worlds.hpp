@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <random>
 
-#include "../solver/material.hpp"
-#include "../solver/mesh.hpp"
-#include "../solver/world.hpp"
+#include "solver/material.hpp"
+#include "solver/mesh.hpp"
+#include "solver/world.hpp"
 
 namespace tinydem::study {
 

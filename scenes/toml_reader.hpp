@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "../solver/effects.hpp"
-#include "../solver/vec3.hpp"
+#include "solver/effects.hpp"
+#include "solver/vec3.hpp"
 #include "input_error.hpp"
 
 namespace tinydem::scene_toml {

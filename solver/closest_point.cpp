@@ -3,7 +3,7 @@
 #include <initializer_list>
 #include <limits>
 
-#include "mesh.hpp"
+#include "solver/mesh.hpp"
 
 namespace tinydem {
 

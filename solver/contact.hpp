@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "effects.hpp"
-#include "material.hpp"
-#include "vec3.hpp"
+#include "solver/effects.hpp"
+#include "solver/material.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

@@ -1,9 +1,9 @@
 // Conserved and monitored quantities (spec section 10).
 #include <algorithm>
 
-#include "contact.hpp"
-#include "mesh_contact.hpp"
-#include "world.hpp"
+#include "solver/contact.hpp"
+#include "solver/mesh_contact.hpp"
+#include "solver/world.hpp"
 
 namespace tinydem {
 

@@ -1,4 +1,4 @@
-#include "effects.hpp"
+#include "solver/effects.hpp"
 
 namespace tinydem {
 

@@ -1,7 +1,7 @@
 // Semi-implicit Euler and the quaternion update (spec sections 2 and 7).
 #pragma once
-#include "quat.hpp"
-#include "vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

@@ -1,4 +1,4 @@
-#include "material.hpp"
+#include "solver/material.hpp"
 
 #include <cmath>
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "quat.hpp"
-#include "vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

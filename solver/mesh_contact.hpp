@@ -14,8 +14,8 @@
 #pragma once
 #include <cstdint>
 
-#include "contact.hpp"
-#include "mesh.hpp"
+#include "solver/contact.hpp"
+#include "solver/mesh.hpp"
 
 namespace tinydem {
 

@@ -1,9 +1,9 @@
-#include "particles.hpp"
+#include "solver/particles.hpp"
 
 #include <cassert>
 #include <cmath>
 
-#include "parallel.hpp"
+#include "solver/fast/parallel.hpp"
 
 namespace tinydem {
 

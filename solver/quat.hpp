@@ -1,7 +1,7 @@
 // Unit quaternions q = [w, (x, y, z)] rotating body-frame vectors into the
 // world frame: x_world = q x_body q*  (spec section 1).
 #pragma once
-#include "vec3.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

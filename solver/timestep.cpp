@@ -1,4 +1,4 @@
-#include "timestep.hpp"
+#include "solver/timestep.hpp"
 
 #include <cmath>
 

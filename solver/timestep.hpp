@@ -1,6 +1,6 @@
 // Time-step estimates and Hertz closed forms (spec section 8).
 #pragma once
-#include "material.hpp"
+#include "solver/material.hpp"
 
 namespace tinydem {
 

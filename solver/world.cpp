@@ -1,14 +1,14 @@
 // World construction, particles in and out, neighbour-list rebuilds.
-#include "world.hpp"
+#include "solver/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-#include "effects.hpp"
-#include "mesh_contact.hpp"
-#include "timestep.hpp"
+#include "solver/effects.hpp"
+#include "solver/mesh_contact.hpp"
+#include "solver/timestep.hpp"
 
 namespace tinydem {
 

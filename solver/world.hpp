@@ -8,16 +8,16 @@
 #include <utility>
 #include <vector>
 
-#include "block_queue.hpp"
-#include "block_readers.hpp"
-#include "cell_grid.hpp"
-#include "effects.hpp"
-#include "integrator_lanes.hpp"
-#include "material.hpp"
-#include "mesh.hpp"
-#include "neighbor_list.hpp"
-#include "particles.hpp"
-#include "world_state.hpp"
+#include "solver/fast/block_queue.hpp"
+#include "solver/fast/block_readers.hpp"
+#include "solver/fast/cell_grid.hpp"
+#include "solver/effects.hpp"
+#include "solver/fast/integrator_lanes.hpp"
+#include "solver/material.hpp"
+#include "solver/mesh.hpp"
+#include "solver/fast/neighbor_list.hpp"
+#include "solver/particles.hpp"
+#include "solver/world_state.hpp"
 
 namespace tinydem {
 

@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "world.hpp"
+#include "solver/world.hpp"
 
 namespace tinydem {
 

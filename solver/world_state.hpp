@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh.hpp"
-#include "neighbor_list.hpp"
-#include "particles.hpp"
+#include "solver/mesh.hpp"
+#include "solver/fast/neighbor_list.hpp"
+#include "solver/particles.hpp"
 
 namespace tinydem {
 

@@ -9,16 +9,16 @@
 
 #include <omp.h>
 
-#include "block_queue.hpp"
-#include "block_readers.hpp"
-#include "contact.hpp"
-#include "contact_batch.hpp"
-#include "effects.hpp"
-#include "integrator.hpp"
-#include "integrator_lanes.hpp"
-#include "mesh_contact.hpp"
-#include "wall_batch.hpp"
-#include "world.hpp"
+#include "solver/fast/block_queue.hpp"
+#include "solver/fast/block_readers.hpp"
+#include "solver/contact.hpp"
+#include "solver/fast/contact_batch.hpp"
+#include "solver/effects.hpp"
+#include "solver/integrator.hpp"
+#include "solver/fast/integrator_lanes.hpp"
+#include "solver/mesh_contact.hpp"
+#include "solver/fast/wall_batch.hpp"
+#include "solver/world.hpp"
 
 namespace tinydem {
 

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <limits>
 
-#include "solver/integrator_lanes.hpp"
+#include "solver/fast/integrator_lanes.hpp"
 #include "world_fixtures.hpp"
 
 using namespace tinydem;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
-#include "solver/block_queue.hpp"
-#include "solver/block_readers.hpp"
+#include "solver/fast/block_queue.hpp"
+#include "solver/fast/block_readers.hpp"
 
 using tinydem::BlockQueue;
 using tinydem::BlockReaders;

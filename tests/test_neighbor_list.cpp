@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "solver/cell_grid.hpp"
-#include "solver/neighbor_list.hpp"
+#include "solver/fast/cell_grid.hpp"
+#include "solver/fast/neighbor_list.hpp"
 
 using namespace tinydem;
 

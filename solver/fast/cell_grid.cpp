@@ -1,11 +1,11 @@
-#include "cell_grid.hpp"
+#include "solver/fast/cell_grid.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <utility>
 
-#include "parallel.hpp"
+#include "solver/fast/parallel.hpp"
 
 namespace tinydem {
 

@@ -7,9 +7,9 @@
 #pragma once
 #include <cstdint>
 
-#include "contact.hpp"
-#include "contact_batch.hpp"
-#include "lanes.hpp"
+#include "solver/contact.hpp"
+#include "solver/fast/contact_batch.hpp"
+#include "solver/fast/lanes.hpp"
 
 namespace tinydem {
 

@@ -2,8 +2,8 @@
 // the layout that lets the compiler run one loop iteration per lane in a
 // vector register. get/set move one lane in or out as a Vec3 or Quat.
 #pragma once
-#include "quat.hpp"
-#include "vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

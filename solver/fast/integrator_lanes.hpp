@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "integrator.hpp"
-#include "lanes.hpp"
+#include "solver/integrator.hpp"
+#include "solver/fast/lanes.hpp"
 
 namespace tinydem {
 

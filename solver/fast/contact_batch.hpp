@@ -9,8 +9,8 @@
 #pragma once
 #include <cstdint>
 
-#include "contact.hpp"
-#include "lanes.hpp"
+#include "solver/contact.hpp"
+#include "solver/fast/lanes.hpp"
 
 namespace tinydem {
 

@@ -6,10 +6,10 @@
 #include <utility>
 #include <vector>
 
-#include "cell_grid.hpp"
-#include "mesh.hpp"
-#include "parallel.hpp"
-#include "particles.hpp"
+#include "solver/fast/cell_grid.hpp"
+#include "solver/mesh.hpp"
+#include "solver/fast/parallel.hpp"
+#include "solver/particles.hpp"
 
 namespace tinydem {
 

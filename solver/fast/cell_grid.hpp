@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "vec3.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

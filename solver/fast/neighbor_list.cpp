@@ -1,4 +1,4 @@
-#include "neighbor_list.hpp"
+#include "solver/fast/neighbor_list.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <omp.h>
 
-#include "block_queue.hpp"
-#include "effects.hpp"
+#include "solver/fast/block_queue.hpp"
+#include "solver/effects.hpp"
 
 namespace tinydem {
 
