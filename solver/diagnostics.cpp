@@ -23,8 +23,7 @@ Energies World::energies() const {
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const std::uint32_t j = pairs_.other[k];
       ContactGeometry g;
-      if (!contact_geometry(p_.x[i], p_.R[i], p_.x[j], p_.R[j], up, g)) continue;
-      g.R_eff = p_.R[i] * p_.R[j] / (p_.R[i] + p_.R[j]);
+      if (!contact_geometry(p_.x[i], p_.R[i], p_.x[j], p_.R[j], up, g, p_.inv_m[i], p_.inv_m[j])) continue;
       e.elastic += contact_elastic_energy(g, law_pp_, spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(p_.R[i], p_.R[j]));
       ++e.contacts;
@@ -39,12 +38,11 @@ Energies World::energies() const {
         MeshTouch t;
         t.k = k;
         t.e = mesh_pairs_.other[k];
-        if (mesh_touch(p_.x[i], p_.R[i], mesh_.elements[t.e], t)) touch.push_back(t);
+        if (mesh_touch(p_.x[i], p_.R[i], p_.inv_m[i], mesh_.elements[t.e], t)) touch.push_back(t);
       }
       resolve_ghost_touches(touch.data(), int(touch.size()), mesh_, 1e-9 * p_.R[i]);
       for (MeshTouch& t : touch) {
         if (t.covered_by >= 0) continue;
-        t.g.R_eff = p_.R[i];
         e.elastic += contact_elastic_energy(t.g, law_pw_, spring(mesh_pairs_.u_s, t.k), spring(mesh_pairs_.u_r, t.k),
                                             spring(mesh_pairs_.u_t, t.k));
         e.max_overlap_ratio = std::max(e.max_overlap_ratio, t.g.delta / p_.R[i]);

@@ -39,14 +39,16 @@ inline bool plane_far(const Vec3& x, double R, const Element& e, const Vec3& fac
   return plane_margin(x, R, e, face_n) > 0;
 }
 
-// Geometry of particle (x, R) against element e; false when they do not touch.
-inline bool mesh_touch(const Vec3& x, double R, const Element& e, MeshTouch& t) {
+// Geometry of particle (x, R, inverse mass inv_m) against element e, a wall
+// (docs/physics.md section 3); false when they do not touch.
+inline bool mesh_touch(const Vec3& x, double R, double inv_m, const Element& e, MeshTouch& t) {
   t.c = closest_point(e, x);
   const Vec3 d = x - t.c;
   const double reach = R + e.radius, dist2 = norm2(d);
   if (dist2 >= reach * reach) return false;
   // The face normal stands in for n only at dist = 0: not computed otherwise.
-  touching_geometry(d, dist2, R, e.radius, dist2 > 0 ? Vec3{0, 0, 1} : face_normal(e), t.g);
+  const Vec3 n_coincident = dist2 > 0 ? Vec3{0, 0, 1} : face_normal(e);
+  t.g = contact_geometry<Partner::Wall>(d, dist2, R, e.radius, inv_m, 0.0, n_coincident);
   return true;
 }
 
@@ -64,6 +66,7 @@ inline void one_sided_geometry(const Vec3& x, double R, double R_e, const Vec3& 
   t.g.delta = R + R_e - s;
   t.g.r_i = std::max(0.0, R - 0.5 * t.g.delta);
   t.g.r_j = std::max(0.0, R_e - 0.5 * t.g.delta);
+  t.g.R_roll = std::max(0.0, t.g.r_i);  // a wall's R_roll is r_i (docs/physics.md section 3)
 }
 
 // Sets covered_by on the ghosts among t[0..n) and returns how many touches

@@ -157,26 +157,26 @@ class World {
     else
       return {&World::forces_impl<canonical_effects(E)>...};
   }
-  template <class Fx>
+  template <class EffectSet>
   void compute_forces();
-  template <class Fx>
+  template <class EffectSet>
   void step_batched();
-  template <class Fx, class Law>
+  template <class EffectSet, class Law>
   void mesh_touches(std::size_t i, Law&& law);
-  template <class Fx>
+  template <class EffectSet>
   void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
   bool mesh_row_far(std::size_t i);  // every candidate of i well out of reach: their springs erased
-  template <class Fx>
+  template <class EffectSet>
   void mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t);
-  template <class Fx>
+  template <class EffectSet>
   void integrate();
   // f and t: the forces and torques of the block's particles, at their indices.
-  template <class Fx, bool kOrientation>
+  template <class EffectSet, bool kOrientation>
   void integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally);
-  template <class Fx>
+  template <class EffectSet>
   void integrate_block_number(std::size_t b, Vec3* f, Vec3* t);
   // the places [first, last) of cross_owner_: reactions left in slots by earlier blocks
-  template <class Fx>
+  template <class EffectSet>
   void add_cross_reactions(std::size_t first, std::size_t last, Vec3* f, Vec3* t) const;
   bool parallel_step(std::int64_t blocks) const;  // a team of threads for this step (parallel_min)
   std::size_t reset_thread_scratch();             // returns the thread count it is sized for

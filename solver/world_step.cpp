@@ -22,7 +22,7 @@
 
 namespace tinydem {
 
-template <class Fx>
+template <class EffectSet>
 void World::compute_forces() {
   const std::size_t n = p_.size();
   const std::size_t B = block_size_;
@@ -37,7 +37,7 @@ void World::compute_forces() {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
     for (std::size_t i = lo; i < hi; ++i) {
       f[i] = {};
-      if constexpr (Fx::rotation) t[i] = {};
+      if constexpr (EffectSet::rotation) t[i] = {};
     }
     std::uint32_t slot = cross_start_[b];
     for (std::size_t i = lo; i < hi; ++i) {
@@ -45,34 +45,34 @@ void World::compute_forces() {
       const double R_i = p_.R[i];
       for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
         const std::uint32_t j = pairs_.other[k];
-        ContactGeometry g;
         ContactResult res;
         const Vec3 d = x_i - p_.x[j];
         const double reach = R_i + p_.R[j], dist2 = norm2(d);
         if (dist2 < reach * reach) {
-          particle_pair_geometry(d, dist2, R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], fallback_n, g);
+          const ContactGeometry g =
+              contact_geometry<Partner::Sphere>(d, dist2, R_i, p_.R[j], p_.inv_m[i], p_.inv_m[j], fallback_n);
           ContactSprings springs;
-          if constexpr (Fx::sliding) springs.u_s = &pairs_.u_s[k];
-          if constexpr (Fx::rolling) springs.u_r = &pairs_.u_r[k];
-          if constexpr (Fx::twisting) springs.u_t = &pairs_.u_t[k];
-          res = contact_force<Fx>(g, law_pp_, p_.v[i] - p_.v[j], p_.w[i], p_.w[j], dt, springs);
+          if constexpr (EffectSet::sliding) springs.u_s = &pairs_.u_s[k];
+          if constexpr (EffectSet::rolling) springs.u_r = &pairs_.u_r[k];
+          if constexpr (EffectSet::twisting) springs.u_t = &pairs_.u_t[k];
+          res = contact_force<EffectSet>(g, law_pp_, p_.v[i] - p_.v[j], p_.w[i], p_.w[j], dt, springs);
         } else {
           pairs_.erase_history(k);
         }
         f[i] += res.F;
-        if constexpr (Fx::rotation) t[i] += res.T_i;
+        if constexpr (EffectSet::rotation) t[i] += res.T_i;
         if (j < hi) {
           f[j] -= res.F;
-          if constexpr (Fx::rotation) t[j] += res.T_j;
+          if constexpr (EffectSet::rotation) t[j] += res.T_j;
         } else {
           cross_F_[slot_place_[slot]] = res.F;
-          if constexpr (Fx::rotation) cross_T_[slot_place_[slot]] = res.T_j;
+          if constexpr (EffectSet::rotation) cross_T_[slot_place_[slot]] = res.T_j;
           ++slot;
         }
       }
-      if constexpr (Fx::mesh) {
+      if constexpr (EffectSet::mesh) {
         Vec3 no_torque;  // t_ is empty without rotation
-        mesh_forces<Fx>(i, f[i], Fx::rotation ? t[i] : no_torque);
+        mesh_forces<EffectSet>(i, f[i], EffectSet::rotation ? t[i] : no_torque);
       }
     }
   }
@@ -91,7 +91,7 @@ void World::compute_forces() {
 // its forces, by the same thread: its forces are summed in that thread's
 // scratch (which stays in cache) instead of f_ and t_ (which, at 100,000
 // particles, go out to memory and back every step).
-template <class Fx>
+template <class EffectSet>
 void World::step_batched() {
   const std::size_t n = p_.size();
   const std::size_t B = block_size_;
@@ -103,7 +103,7 @@ void World::step_batched() {
   const std::size_t threads = reset_thread_scratch();
   for (ThreadScratch& s : thread_scratch_) {
     s.f.resize(B);
-    if constexpr (Fx::rotation) s.t.resize(B);
+    if constexpr (EffectSet::rotation) s.t.resize(B);
   }
   const PairSources sources{p_.v.data(), p_.w.data(),      p_.R.data(),      p_.inv_m.data(),
                             pairs_.u_s.data(), pairs_.u_r.data(), pairs_.u_t.data()};
@@ -129,36 +129,36 @@ void World::step_batched() {
       const bool at_once = readers.pending(b) == 1;
       // Both indexed by particle: the scratch's first entry is particle lo's.
       Vec3* const f = at_once ? scratch.f.data() - lo : f_.data();
-      Vec3* const t = !Fx::rotation ? nullptr : at_once ? scratch.t.data() - lo : t_.data();
+      Vec3* const t = !EffectSet::rotation ? nullptr : at_once ? scratch.t.data() - lo : t_.data();
       auto integrate = [&](std::size_t a) {
         if (a == b)
-          integrate_block_number<Fx>(a, f, t);
+          integrate_block_number<EffectSet>(a, f, t);
         else
-          integrate_block_number<Fx>(a, f_.data(), t_.data());  // a waited for b: its forces are in f_
+          integrate_block_number<EffectSet>(a, f_.data(), t_.data());  // a waited for b: its forces are in f_
       };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
-        if constexpr (Fx::rotation) t[i] = {};
+        if constexpr (EffectSet::rotation) t[i] = {};
       }
       PairBatch batch;
       auto run_batch = [&] {
-        gather_lanes<Fx>(batch, sources);
-        contact_forces<Fx>(batch, law_pp_, dt);
+        gather_lanes<EffectSet>(batch, sources);
+        contact_forces<EffectSet>(batch, law_pp_, dt);
         for (int l = 0; l < batch.count; ++l) {
           const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.slot[l];
           const Vec3 F = batch.F.get(l);
           f[i] += F;
-          if constexpr (Fx::rotation) t[i] += batch.T_i.get(l);
+          if constexpr (EffectSet::rotation) t[i] += batch.T_i.get(l);
           if (s == kNoIndex) {
             f[j] -= F;
-            if constexpr (Fx::rotation) t[j] += batch.T_j.get(l);
+            if constexpr (EffectSet::rotation) t[j] += batch.T_j.get(l);
           } else {
             cross_F_[s] = F;
-            if constexpr (Fx::rotation) cross_T_[s] = batch.T_j.get(l);
+            if constexpr (EffectSet::rotation) cross_T_[s] = batch.T_j.get(l);
           }
-          if constexpr (Fx::sliding) pairs_.u_s[k] = batch.u_s.get(l);
-          if constexpr (Fx::rolling) pairs_.u_r[k] = batch.u_r.get(l);
-          if constexpr (Fx::twisting) pairs_.u_t[k] = batch.u_t[l];
+          if constexpr (EffectSet::sliding) pairs_.u_s[k] = batch.u_s.get(l);
+          if constexpr (EffectSet::rolling) pairs_.u_r[k] = batch.u_r.get(l);
+          if constexpr (EffectSet::twisting) pairs_.u_t[k] = batch.u_t[l];
         }
         batch.count = 0;
       };
@@ -175,7 +175,7 @@ void World::step_batched() {
             pairs_.erase_history(k);
             if (s != kNoIndex) {
               cross_F_[s] = {};
-              if constexpr (Fx::rotation) cross_T_[s] = {};
+              if constexpr (EffectSet::rotation) cross_T_[s] = {};
             }
             continue;
           }
@@ -192,7 +192,7 @@ void World::step_batched() {
       run_batch();
       // Mesh forces come last in each particle's sum, as in compute_forces:
       // no pair after particle i's own row adds to f[i].
-      if constexpr (Fx::mesh) mesh_forces_batched<Fx>(b, f, t);
+      if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(b, f, t);
       readers.finished(b, integrate);
     }
   }
@@ -217,7 +217,7 @@ void World::step_batched() {
 // Particle i against the mesh: every candidate's geometry first, ghost
 // touches dropped (their springs passed on to the touch that covers them when
 // that one is new), then law(touch, springs) on each of the rest, in order.
-template <class Fx, class Law>
+template <class EffectSet, class Law>
 void World::mesh_touches(std::size_t i, Law&& law) {
   constexpr int kMaxTouches = 32;
   union Slot {  // storage left uninitialised: the touches are filled as found
@@ -234,7 +234,7 @@ void World::mesh_touches(std::size_t i, Law&& law) {
     const Element& el = mesh_.elements[e];
     const bool far = plane_far(x_i, R_i, el, face_n_[e]);
     MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
-    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, el, t)) {
+    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, p_.inv_m[i], el, t)) {
       mesh_pairs_.erase_history(k);  // no contact (or beyond the touches one sphere can have)
       continue;
     }
@@ -250,55 +250,51 @@ void World::mesh_touches(std::size_t i, Law&& law) {
     const MeshTouch& t = touch[a];
     if (t.covered_by < 0) continue;
     const std::uint32_t keep = touch[covering_touch(touch, a)].k;
-    if constexpr (Fx::sliding)
+    if constexpr (EffectSet::sliding)
       if (norm2(mesh_pairs_.u_s[keep]) == 0) mesh_pairs_.u_s[keep] = mesh_pairs_.u_s[t.k];
-    if constexpr (Fx::rolling)
+    if constexpr (EffectSet::rolling)
       if (norm2(mesh_pairs_.u_r[keep]) == 0) mesh_pairs_.u_r[keep] = mesh_pairs_.u_r[t.k];
-    if constexpr (Fx::twisting)
+    if constexpr (EffectSet::twisting)
       if (mesh_pairs_.u_t[keep] == 0) mesh_pairs_.u_t[keep] = mesh_pairs_.u_t[t.k];
     mesh_pairs_.erase_history(t.k);
   }
   for (int a = 0; a < n; ++a) {
     MeshTouch& t = touch[a];
     if (t.covered_by >= 0) continue;
-    // A wall counts as flat, rigid and of infinite mass.
-    t.g.R_eff = R_i;
-    t.g.R_roll = std::max(0.0, t.g.r_i);
-    t.g.m_eff = 1.0 / p_.inv_m[i];
     law(t);
   }
 }
 
-template <class Fx>
+template <class EffectSet>
 void World::mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i) {
-  mesh_touches<Fx>(i, [&](const MeshTouch& t) {
+  mesh_touches<EffectSet>(i, [&](const MeshTouch& t) {
     const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
     const Vec3 v_wall = surface_velocity(group, t.c);
     ContactSprings springs;
-    if constexpr (Fx::sliding) springs.u_s = &mesh_pairs_.u_s[t.k];
-    if constexpr (Fx::rolling) springs.u_r = &mesh_pairs_.u_r[t.k];
-    if constexpr (Fx::twisting) springs.u_t = &mesh_pairs_.u_t[t.k];
+    if constexpr (EffectSet::sliding) springs.u_s = &mesh_pairs_.u_s[t.k];
+    if constexpr (EffectSet::rolling) springs.u_r = &mesh_pairs_.u_r[t.k];
+    if constexpr (EffectSet::twisting) springs.u_t = &mesh_pairs_.u_t[t.k];
     const ContactResult res =
-        contact_force<Fx>(t.g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, cfg_.dt, springs);
+        contact_force<EffectSet>(t.g, law_pw_, p_.v[i] - v_wall, p_.w[i], group.angular_velocity, cfg_.dt, springs);
     f_i += res.F;
-    if constexpr (Fx::rotation) t_i += res.T_i;
+    if constexpr (EffectSet::rotation) t_i += res.T_i;
   });
 }
 
 // The mesh forces of the particles of a block through wall batches, added to f
 // and t in the order mesh_forces would add them.
-template <class Fx>
+template <class EffectSet>
 void World::mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t) {
   WallBatch b;
   auto run = [&] {
-    wall_forces<Fx>(b, law_pw_, cfg_.dt);
+    wall_forces<EffectSet>(b, law_pw_, cfg_.dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.i[l], k = b.k[l];
       f[i] += b.F.get(l);
-      if constexpr (Fx::rotation) t[i] += b.T_i.get(l);
-      if constexpr (Fx::sliding) mesh_pairs_.u_s[k] = b.u_s.get(l);
-      if constexpr (Fx::rolling) mesh_pairs_.u_r[k] = b.u_r.get(l);
-      if constexpr (Fx::twisting) mesh_pairs_.u_t[k] = b.u_t[l];
+      if constexpr (EffectSet::rotation) t[i] += b.T_i.get(l);
+      if constexpr (EffectSet::sliding) mesh_pairs_.u_s[k] = b.u_s.get(l);
+      if constexpr (EffectSet::rolling) mesh_pairs_.u_r[k] = b.u_r.get(l);
+      if constexpr (EffectSet::twisting) mesh_pairs_.u_t[k] = b.u_t[l];
     }
     b.count = 0;
   };
@@ -310,61 +306,61 @@ void World::mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t) {
     if (mesh_row_gap_[r] > moved_since_build) continue;
     const std::size_t i = mesh_rows_[r];
     if (mesh_row_far(i)) continue;  // no call, no touch slots
-    mesh_touches<Fx>(i, [&](const MeshTouch& t) {
+    mesh_touches<EffectSet>(i, [&](const MeshTouch& t) {
       const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
       const int l = b.count++;
       b.i[l] = std::uint32_t(i);
       b.k[l] = t.k;
       b.set_geometry(l, t.g);
       b.dv.set(l, p_.v[i] - surface_velocity(group, t.c));
-      if constexpr (Fx::rotation) b.w_i.set(l, p_.w[i]), b.w_j.set(l, group.angular_velocity);
-      if constexpr (Fx::sliding) b.u_s.set(l, mesh_pairs_.u_s[t.k]);
-      if constexpr (Fx::rolling) b.u_r.set(l, mesh_pairs_.u_r[t.k]);
-      if constexpr (Fx::twisting) b.u_t[l] = mesh_pairs_.u_t[t.k];
+      if constexpr (EffectSet::rotation) b.w_i.set(l, p_.w[i]), b.w_j.set(l, group.angular_velocity);
+      if constexpr (EffectSet::sliding) b.u_s.set(l, mesh_pairs_.u_s[t.k]);
+      if constexpr (EffectSet::rolling) b.u_r.set(l, mesh_pairs_.u_r[t.k]);
+      if constexpr (EffectSet::twisting) b.u_t[l] = mesh_pairs_.u_t[t.k];
       if (b.count == kBatch) run();
     });
   }
   run();
 }
 
-template <class Fx>
+template <class EffectSet>
 void World::integrate() {
   const std::int64_t blocks = std::int64_t(cross_start_.size()) - 1;
   reset_thread_scratch();
 #pragma omp parallel for schedule(static) if (parallel_step(blocks))
-  for (std::int64_t b = 0; b < blocks; ++b) integrate_block_number<Fx>(std::size_t(b), f_.data(), t_.data());
+  for (std::int64_t b = 0; b < blocks; ++b) integrate_block_number<EffectSet>(std::size_t(b), f_.data(), t_.data());
   finish_step(merged_thread_tallies());
 }
 
 // Block b, with the orientation setting of the run, its extremes into the
 // calling thread's tally.
-template <class Fx>
+template <class EffectSet>
 void World::integrate_block_number(std::size_t b, Vec3* f, Vec3* t) {
   MotionTally& tally = thread_scratch_[std::size_t(omp_get_thread_num())].tally;
   if (cfg_.orientation)
-    integrate_block<Fx, true>(b, f, t, tally);
+    integrate_block<EffectSet, true>(b, f, t, tally);
   else
-    integrate_block<Fx, false>(b, f, t, tally);
+    integrate_block<EffectSet, false>(b, f, t, tally);
 }
 
 // Block b, particles [lo, hi): the reactions left in slots by earlier blocks
 // (in slot order) added to f and t, then semi-implicit Euler; the extremes of their
 // motion go into tally. The translation and the spin run over the particle
 // arrays, the rotation (with orientation) kLanes particles at a time.
-template <class Fx, bool kOrientation>
+template <class EffectSet, bool kOrientation>
 void World::integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally) {
   const std::size_t B = block_size_;
   const std::size_t lo = b * B, hi = std::min(p_.size(), lo + B);
   const double dt = cfg_.dt;
-  add_cross_reactions<Fx>(block_place_[b], block_place_[b + 1], f, t);
+  add_cross_reactions<EffectSet>(block_place_[b], block_place_[b + 1], f, t);
   const MotionArrays a{p_.x.data(), p_.v.data(),   p_.w.data(),     f,               t,
                        x_built_.data(), p_.R.data(), p_.inv_m.data(), p_.inv_I.data(), drag_coeff_};
   const int outside = tally.outside;
-  advance_translations<Fx>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally, track_);
+  advance_translations<EffectSet>(a, lo, hi, cfg_.gravity, dt, cfg_.domain, tally, track_);
   if (tally.outside != outside)
     for (std::size_t i = lo; i < hi; ++i) escaped_[i] |= !cfg_.domain.contains(p_.x[i]);
-  if constexpr (Fx::rotation && !kOrientation) advance_spins<Fx>(a, lo, hi, dt);
-  if constexpr (Fx::rotation && kOrientation) {
+  if constexpr (EffectSet::rotation && !kOrientation) advance_spins<EffectSet>(a, lo, hi, dt);
+  if constexpr (EffectSet::rotation && kOrientation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
       RotationLanes s;
       const int m = int(std::min<std::size_t>(kLanes, hi - i0));
@@ -374,13 +370,13 @@ void World::integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally)
         s.q.set(l, p_.q[i]);
         s.T.set(l, t[i]);
         s.inv_I[l] = p_.inv_I[i];
-        s.gamma_v[l] = drag_rate<Fx>(drag_coeff_, p_.R[i], p_.inv_m[i]);
+        s.gamma_v[l] = drag_rate<EffectSet>(drag_coeff_, p_.R[i], p_.inv_m[i]);
       }
-      advance_rotation_lanes<Fx>(s, dt);
+      advance_rotation_lanes<EffectSet>(s, dt);
       for (int l = 0; l < m; ++l) {
         const std::size_t i = i0 + l;
         if (s.large_angle[l]) {  // from the old q and w, still in the lanes
-          advance_rotation<Fx>(p_.q[i], p_.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+          advance_rotation<EffectSet>(p_.q[i], p_.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
         } else {
           p_.q[i] = s.q_new.get(l);
           p_.w[i] = s.w_new.get(l);
@@ -390,12 +386,12 @@ void World::integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally)
   }
 }
 
-template <class Fx>
+template <class EffectSet>
 void World::add_cross_reactions(std::size_t first, std::size_t last, Vec3* f, Vec3* t) const {
   for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = cross_owner_[k];
     f[i] -= cross_F_[k];
-    if constexpr (Fx::rotation) t[i] += cross_T_[k];
+    if constexpr (EffectSet::rotation) t[i] += cross_T_[k];
   }
 }
 
@@ -498,23 +494,23 @@ MotionTally World::displacement_tally() const {
 
 template <unsigned E>
 void World::step_impl() {
-  using Fx = Effects<E>;
+  using EffectSet = Effects<E>;
   if (cfg_.batched) {
-    step_batched<Fx>();
+    step_batched<EffectSet>();
   } else {
-    compute_forces<Fx>();
-    integrate<Fx>();
+    compute_forces<EffectSet>();
+    integrate<EffectSet>();
   }
-  if constexpr (Fx::mesh) move_mesh();
+  if constexpr (EffectSet::mesh) move_mesh();
   time_ += cfg_.dt;
   ++step_count_;
 }
 
 template <unsigned E>
 void World::forces_impl() {
-  using Fx = Effects<E>;
-  compute_forces<Fx>();
-  add_cross_reactions<Fx>(0, cross_owner_.size(), f_.data(), t_.data());
+  using EffectSet = Effects<E>;
+  compute_forces<EffectSet>();
+  add_cross_reactions<EffectSet>(0, cross_owner_.size(), f_.data(), t_.data());
 }
 
 World::Forces World::forces() const {

@@ -3,9 +3,9 @@
 // gather_lanes fills in the rest of each lane's state, contact_forces runs the
 // contact law of contact.hpp over the batch in a loop the compiler vectorises
 // (the law has no branches around its arithmetic), and the loop scatters the
-// results in pair order. Each lane does the operations of
-// particle_pair_geometry and contact_force in their order, so every pair
-// gets bit for bit the force of the straightforward per-pair loop.
+// results in pair order. Each lane calls contact_geometry and contact_force
+// of solver/contact.hpp, the functions the plain per-pair loop calls, so
+// every pair gets bit for bit the force of that loop.
 #pragma once
 #include <cstdint>
 
@@ -53,7 +53,7 @@ struct PairSources {
 #else
 #define TINYDEM_NOT_VECTORISED __attribute__((optimize("no-tree-vectorize")))
 #endif
-template <class Fx>
+template <class EffectSet>
 [[gnu::noinline]] TINYDEM_NOT_VECTORISED void gather_lanes(PairBatch& b, const PairSources& src) {
   const int count = b.count;
 #if defined(__clang__)
@@ -64,72 +64,72 @@ template <class Fx>
     b.R_i[l] = src.R[i], b.R_j[l] = src.R[j];
     b.inv_m_i[l] = src.inv_m[i], b.inv_m_j[l] = src.inv_m[j];
     b.dv.x[l] = src.v[i].x - src.v[j].x, b.dv.y[l] = src.v[i].y - src.v[j].y, b.dv.z[l] = src.v[i].z - src.v[j].z;
-    if constexpr (Fx::rotation) {
+    if constexpr (EffectSet::rotation) {
       b.w_i.x[l] = src.w[i].x, b.w_i.y[l] = src.w[i].y, b.w_i.z[l] = src.w[i].z;
       b.w_j.x[l] = src.w[j].x, b.w_j.y[l] = src.w[j].y, b.w_j.z[l] = src.w[j].z;
     }
-    if constexpr (Fx::sliding) b.u_s.x[l] = src.u_s[k].x, b.u_s.y[l] = src.u_s[k].y, b.u_s.z[l] = src.u_s[k].z;
-    if constexpr (Fx::rolling) b.u_r.x[l] = src.u_r[k].x, b.u_r.y[l] = src.u_r[k].y, b.u_r.z[l] = src.u_r[k].z;
-    if constexpr (Fx::twisting) b.u_t[l] = src.u_t[k];
+    if constexpr (EffectSet::sliding) b.u_s.x[l] = src.u_s[k].x, b.u_s.y[l] = src.u_s[k].y, b.u_s.z[l] = src.u_s[k].z;
+    if constexpr (EffectSet::rolling) b.u_r.x[l] = src.u_r[k].x, b.u_r.y[l] = src.u_r[k].y, b.u_r.z[l] = src.u_r[k].z;
+    if constexpr (EffectSet::twisting) b.u_t[l] = src.u_t[k];
   }
 }
 #undef TINYDEM_NOT_VECTORISED
 
 // The law on lane l of a batch (PairBatch, or WallBatch of wall_batch.hpp)
 // with geometry g: springs read from the lane and advanced in place, F and
-// T_i (and T_j for a pair) written to it. With kStuck the Coulomb limits are
+// T_i (and T_j for a pair) written to it. With kAssumeSticking the Coulomb limits are
 // left out (friction_limit) and a lane that would slip keeps its input
 // springs; the return value says whether it would (always false otherwise).
-template <class Fx, bool kStuck, class Batch>
+template <class EffectSet, bool kAssumeSticking, class Batch>
 [[gnu::always_inline]] inline bool law_lane(Batch& b, int l, const ContactGeometry& g, const ContactLaw& law,
                                             double dt) {
   [[maybe_unused]] Vec3 u_s, u_r, w_i, w_j;
   [[maybe_unused]] double u_t = 0;
   ContactSprings springs;
-  if constexpr (Fx::sliding) u_s = b.u_s.get(l), springs.u_s = &u_s;
-  if constexpr (Fx::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
-  if constexpr (Fx::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
-  if constexpr (Fx::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
+  if constexpr (EffectSet::sliding) u_s = b.u_s.get(l), springs.u_s = &u_s;
+  if constexpr (EffectSet::rolling) u_r = b.u_r.get(l), springs.u_r = &u_r;
+  if constexpr (EffectSet::twisting) u_t = b.u_t[l], springs.u_t = &u_t;
+  if constexpr (EffectSet::rotation) w_i = b.w_i.get(l), w_j = b.w_j.get(l);
   bool slipping = false;
-  const ContactResult r = contact_force<Fx, kStuck>(g, law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
+  const ContactResult r = contact_force<EffectSet, kAssumeSticking>(g, law, b.dv.get(l), w_i, w_j, dt, springs, &slipping);
   b.F.set(l, r.F);
-  if constexpr (Fx::rotation) {
+  if constexpr (EffectSet::rotation) {
     b.T_i.set(l, r.T_i);
     if constexpr (Batch::kPairs) b.T_j.set(l, r.T_j);
   }
-  if constexpr (Fx::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
-  if constexpr (Fx::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
-  if constexpr (Fx::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
+  if constexpr (EffectSet::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
+  if constexpr (EffectSet::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
+  if constexpr (EffectSet::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
   return slipping;
 }
 
-// One pass of the law over lanes [0, b.count); kStuck as in law_lane, with
+// One pass of the law over lanes [0, b.count); kAssumeSticking as in law_lane, with
 // slip[l] set where a lane would slip (its outputs are then to be redone).
 // flatten: everything the law calls is inlined, however many instantiations
 // share the translation unit (a call left in the loop stops vectorisation).
-template <class Fx, bool kStuck>
+template <class EffectSet, bool kAssumeSticking>
 [[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt,
                                            [[maybe_unused]] int* slip) {
   const Vec3 fallback_n{0, 0, 1};
   const int count = b.count;  // a local: the stores to slip cannot change it
   for (int l = 0; l < count; ++l) {
-    ContactGeometry g;
-    particle_pair_geometry(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l], b.inv_m_i[l], b.inv_m_j[l], fallback_n, g);
-    const bool slipping = law_lane<Fx, kStuck>(b, l, g, law, dt);
-    if constexpr (kStuck) slip[l] = slipping;
+    const ContactGeometry g = contact_geometry<Partner::Sphere>(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l],
+                                                                b.inv_m_i[l], b.inv_m_j[l], fallback_n);
+    const bool slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, law, dt);
+    if constexpr (kAssumeSticking) slip[l] = slipping;
   }
 }
 
 // The law over a batch: every pair first as if it sticks, then the pairs
 // that slip again with their Coulomb limits, gathered into a batch of their
 // own (so that it vectorises too).
-template <class Fx>
+template <class EffectSet>
 inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
-  if constexpr (!Fx::sliding && !Fx::rolling && !Fx::twisting) {
-    contact_lanes<Fx, false>(b, law, dt, nullptr);
+  if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
+    contact_lanes<EffectSet, false>(b, law, dt, nullptr);
   } else {
     int slip[kBatch];
-    contact_lanes<Fx, true>(b, law, dt, slip);
+    contact_lanes<EffectSet, true>(b, law, dt, slip);
     int slipping = 0;
     for (int l = 0; l < b.count; ++l) slipping += slip[l];
     if (slipping == 0) return;
@@ -146,19 +146,19 @@ inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
       s.inv_m_i[m] = b.inv_m_i[l];
       s.inv_m_j[m] = b.inv_m_j[l];
       s.dv.set(m, b.dv.get(l));
-      if constexpr (Fx::rotation) s.w_i.set(m, b.w_i.get(l)), s.w_j.set(m, b.w_j.get(l));
-      if constexpr (Fx::sliding) s.u_s.set(m, b.u_s.get(l));
-      if constexpr (Fx::rolling) s.u_r.set(m, b.u_r.get(l));
-      if constexpr (Fx::twisting) s.u_t[m] = b.u_t[l];
+      if constexpr (EffectSet::rotation) s.w_i.set(m, b.w_i.get(l)), s.w_j.set(m, b.w_j.get(l));
+      if constexpr (EffectSet::sliding) s.u_s.set(m, b.u_s.get(l));
+      if constexpr (EffectSet::rolling) s.u_r.set(m, b.u_r.get(l));
+      if constexpr (EffectSet::twisting) s.u_t[m] = b.u_t[l];
     }
-    contact_lanes<Fx, false>(s, law, dt, nullptr);
+    contact_lanes<EffectSet, false>(s, law, dt, nullptr);
     for (int m = 0; m < s.count; ++m) {
       const int l = from[m];
       b.F.set(l, s.F.get(m));
-      if constexpr (Fx::rotation) b.T_i.set(l, s.T_i.get(m)), b.T_j.set(l, s.T_j.get(m));
-      if constexpr (Fx::sliding) b.u_s.set(l, s.u_s.get(m));
-      if constexpr (Fx::rolling) b.u_r.set(l, s.u_r.get(m));
-      if constexpr (Fx::twisting) b.u_t[l] = s.u_t[m];
+      if constexpr (EffectSet::rotation) b.T_i.set(l, s.T_i.get(m)), b.T_j.set(l, s.T_j.get(m));
+      if constexpr (EffectSet::sliding) b.u_s.set(l, s.u_s.get(m));
+      if constexpr (EffectSet::rolling) b.u_r.set(l, s.u_r.get(m));
+      if constexpr (EffectSet::twisting) b.u_t[l] = s.u_t[m];
     }
   }
 }

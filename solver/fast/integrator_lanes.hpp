@@ -30,11 +30,11 @@ struct RotationLanes {
   long long large_angle[kLanes];  // nonzero: q_new and w_new of this lane are to be redone by advance_rotation
 };
 
-template <class Fx>
+template <class EffectSet>
 [[gnu::flatten]] inline void advance_rotation_lanes(RotationLanes& s, double dt) {
   for (int l = 0; l < kLanes; ++l) {
     const Vec3 w = s.w.get(l);
-    const Vec3 alpha = angular_acceleration<Fx>(s.T.get(l) * s.inv_I[l], w, s.gamma_v[l]);
+    const Vec3 alpha = angular_acceleration<EffectSet>(s.T.get(l) * s.inv_I[l], w, s.gamma_v[l]);
     const Vec3 theta_w = 0.5 * dt * w, theta_a = (0.25 * dt * dt) * alpha;
     s.large_angle[l] = !((norm2(theta_w) < kSmallHalfAngle2) & (norm2(theta_a) < kSmallHalfAngle2));
     s.q_new.set(l, renormalized(half_angle_rotation_small(theta_a) * (half_angle_rotation_small(theta_w) * s.q.get(l))));
@@ -67,9 +67,9 @@ struct MotionArrays {
 };
 
 // gamma_v = 6 pi eta R / m.
-template <class Fx>
+template <class EffectSet>
 inline double drag_rate(double drag, double R, double inv_m) {
-  if constexpr (Fx::drag) return drag * R * inv_m;
+  if constexpr (EffectSet::drag) return drag * R * inv_m;
   return 0;
 }
 
@@ -78,7 +78,7 @@ inline double drag_rate(double drag, double R, double inv_m) {
 // domain always, the displacements since the list build (x - x_built) only
 // with kTrack. Maxima, minima and counts do not depend on the order they are
 // taken in, so the reductions may be vectorised too.
-template <class Fx, bool kTrack>
+template <class EffectSet, bool kTrack>
 inline void translations(const MotionArrays& a, std::size_t lo, std::size_t hi, const Vec3& g, double dt,
                          const Box& domain, MotionTally& tally) {
   double moved2 = tally.moved2, speed2 = tally.speed2;
@@ -98,7 +98,7 @@ inline void translations(const MotionArrays& a, std::size_t lo, std::size_t hi, 
     // Component by component: a whole-Vec3 copy would keep the loop scalar.
     Vec3 x{x_[i].x, x_[i].y, x_[i].z}, v{v_[i].x, v_[i].y, v_[i].z};
     const Vec3 f{f_[i].x, f_[i].y, f_[i].z};
-    advance_translation<Fx>(x, v, f * inv_m[i] + g, drag_rate<Fx>(drag, R[i], inv_m[i]), dt);
+    advance_translation<EffectSet>(x, v, f * inv_m[i] + g, drag_rate<EffectSet>(drag, R[i], inv_m[i]), dt);
     x_[i].x = x.x, x_[i].y = x.y, x_[i].z = x.z;
     v_[i].x = v.x, v_[i].y = v.y, v_[i].z = v.z;
     if constexpr (kTrack) {
@@ -119,17 +119,17 @@ inline void translations(const MotionArrays& a, std::size_t lo, std::size_t hi, 
 
 // translations, with or without the displacements (World::finish_step
 // says which a step needs: without, x_built is not read at all).
-template <class Fx>
+template <class EffectSet>
 inline void advance_translations(const MotionArrays& a, std::size_t lo, std::size_t hi, const Vec3& g, double dt,
                                  const Box& domain, MotionTally& tally, bool track) {
   if (track)
-    translations<Fx, true>(a, lo, hi, g, dt, domain, tally);
+    translations<EffectSet, true>(a, lo, hi, g, dt, domain, tally);
   else
-    translations<Fx, false>(a, lo, hi, g, dt, domain, tally);
+    translations<EffectSet, false>(a, lo, hi, g, dt, domain, tally);
 }
 
 // advance_spin for particles [lo, hi): w alone, for runs that do not track q.
-template <class Fx>
+template <class EffectSet>
 inline void advance_spins(const MotionArrays& a, std::size_t lo, std::size_t hi, double dt) {
   Vec3* __restrict w_ = a.w;
   const Vec3* __restrict t_ = a.t;
@@ -141,7 +141,7 @@ inline void advance_spins(const MotionArrays& a, std::size_t lo, std::size_t hi,
   for (std::size_t i = lo; i < hi; ++i) {
     Vec3 w{w_[i].x, w_[i].y, w_[i].z};
     const Vec3 t{t_[i].x, t_[i].y, t_[i].z};
-    advance_spin<Fx>(w, t * inv_I[i], drag_rate<Fx>(drag, R[i], inv_m[i]), dt);
+    advance_spin<EffectSet>(w, t * inv_I[i], drag_rate<EffectSet>(drag, R[i], inv_m[i]), dt);
     w_[i].x = w.x, w_[i].y = w.y, w_[i].z = w.z;
   }
 }

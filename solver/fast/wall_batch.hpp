@@ -2,8 +2,8 @@
 // mesh_forces resolves each particle's touches (geometry, ghosts), the block
 // gathers the kept ones into plain arrays, wall_forces runs the contact law
 // over them in a loop the compiler vectorises, and the results are added in
-// the order the touches were found. Each lane does the operations of
-// contact_force, so every touch gets bit for bit the scalar law's force.
+// the order the touches were found. Each lane calls contact_force, so every
+// touch gets bit for bit the force of the plain loop.
 #pragma once
 #include <cstdint>
 
@@ -40,18 +40,18 @@ struct WallBatch {
 
 // The law over the batch: every touch as if it sticks, then the few that
 // slip again, one by one, with their Coulomb limits.
-template <class Fx>
+template <class EffectSet>
 [[gnu::flatten]] inline void wall_forces(WallBatch& b, const ContactLaw& law, double dt) {
   const int count = b.count;
-  if constexpr (!Fx::sliding && !Fx::rolling && !Fx::twisting) {
-    for (int l = 0; l < count; ++l) law_lane<Fx, false>(b, l, b.geometry(l), law, dt);
+  if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
+    for (int l = 0; l < count; ++l) law_lane<EffectSet, false>(b, l, b.geometry(l), law, dt);
   } else {
     int slip[kBatch], slipping = 0;
-    for (int l = 0; l < count; ++l) slip[l] = law_lane<Fx, true>(b, l, b.geometry(l), law, dt);
+    for (int l = 0; l < count; ++l) slip[l] = law_lane<EffectSet, true>(b, l, b.geometry(l), law, dt);
     for (int l = 0; l < count; ++l) slipping += slip[l];
     if (slipping == 0) return;
     for (int l = 0; l < count; ++l)
-      if (slip[l]) law_lane<Fx, false>(b, l, b.geometry(l), law, dt);
+      if (slip[l]) law_lane<EffectSet, false>(b, l, b.geometry(l), law, dt);
   }
 }
 
