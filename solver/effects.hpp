@@ -2,7 +2,9 @@
 // are templates over an effect set: code for an effect that is off is not
 // compiled into the instantiation a run uses (dispatch happens once per run).
 #pragma once
+#include <cstddef>
 #include <string>
+#include <utility>
 
 namespace tinydem {
 
@@ -35,6 +37,20 @@ struct Effects {
   static constexpr bool drag = E & kDrag;
   static constexpr bool mesh = E & kMesh;
 };
+
+// body(Effects<e>{}) for the effect set e of a run: the call is dispatched
+// once, at run time, to the instantiation of body for that set.
+template <class Body, std::size_t... E>
+auto with_effect_set(unsigned e, Body& body, std::index_sequence<E...>) {
+  using Result = decltype(body(Effects<0>{}));
+  using Call = Result (*)(Body&);
+  static constexpr Call table[] = {[](Body& b) { return b(Effects<canonical_effects(E)>{}); }...};
+  return table[canonical_effects(e)](body);
+}
+template <class Body>
+auto with_effect_set(unsigned e, Body body) {
+  return with_effect_set(e, body, std::make_index_sequence<kAllEffects + 1>{});
+}
 
 // "rotation", "sliding", ... -> bit; 0 for an unknown name.
 unsigned effect_from_name(const std::string& name);

@@ -13,9 +13,12 @@
 // element through the point has that point as its own closest.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "solver/contact.hpp"
 #include "solver/mesh.hpp"
+#include "solver/pair_list.hpp"
+#include "solver/particles.hpp"
 
 namespace tinydem {
 
@@ -97,6 +100,56 @@ inline int resolve_ghost_touches(MeshTouch* t, int n, const Mesh& mesh, double t
 inline int covering_touch(const MeshTouch* t, int a) {
   for (int guard = 0; t[a].covered_by >= 0 && guard < 64; ++guard) a = t[a].covered_by;
   return a;
+}
+
+// Particle i against the mesh: every candidate's geometry first, ghost
+// touches dropped (their springs passed on to the touch that covers them
+// when that one is new), then law(touch) on each kept touch, in order.
+// face_n: each element's unit face normal (zero for points and segments).
+template <class EffectSet, class Law>
+inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& mesh,
+                                const std::vector<Vec3>& face_n, PairList& mesh_pairs, Law&& law) {
+  constexpr int kMaxTouches = 32;
+  union Storage {  // left uninitialised: the touches are filled as found
+    MeshTouch t;
+    Storage() {}
+  } storage[kMaxTouches];
+  MeshTouch* const touch = &storage[0].t;
+  static_assert(sizeof(Storage) == sizeof(MeshTouch));
+  int n = 0;
+  const Vec3 x_i = p.x[i];
+  const double R_i = p.R[i];
+  for (std::uint32_t k = mesh_pairs.start[i]; k < mesh_pairs.start[i + 1]; ++k) {
+    const std::uint32_t e = mesh_pairs.other[k];
+    const Element& el = mesh.elements[e];
+    const bool far = plane_far(x_i, R_i, el, face_n[e]);
+    MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
+    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, p.inv_m[i], el, t)) {
+      mesh_pairs.erase_history(k);  // no contact (or beyond the touches one sphere can have)
+      continue;
+    }
+    if (const int sides = mesh.groups[el.group].sides; sides != 0 && norm2(face_n[e]) > 0)
+      one_sided_geometry(x_i, R_i, el.radius, double(sides) * face_n[e], t);
+    t.k = k;
+    t.e = e;
+    t.covered_by = -1;
+    ++n;
+  }
+  if (n > 1) resolve_ghost_touches(touch, n, mesh, 1e-9 * R_i);
+  for (int a = 0; a < n; ++a) {
+    const MeshTouch& t = touch[a];
+    if (t.covered_by < 0) continue;
+    const std::uint32_t keep = touch[covering_touch(touch, a)].k;
+    if constexpr (EffectSet::sliding)
+      if (norm2(mesh_pairs.u_s[keep]) == 0) mesh_pairs.u_s[keep] = mesh_pairs.u_s[t.k];
+    if constexpr (EffectSet::rolling)
+      if (norm2(mesh_pairs.u_r[keep]) == 0) mesh_pairs.u_r[keep] = mesh_pairs.u_r[t.k];
+    if constexpr (EffectSet::twisting)
+      if (mesh_pairs.u_t[keep] == 0) mesh_pairs.u_t[keep] = mesh_pairs.u_t[t.k];
+    mesh_pairs.erase_history(t.k);
+  }
+  for (int a = 0; a < n; ++a)
+    if (touch[a].covered_by < 0) law(touch[a]);
 }
 
 }  // namespace tinydem

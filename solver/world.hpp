@@ -8,14 +8,12 @@
 #include <utility>
 #include <vector>
 
-#include "solver/fast/block_queue.hpp"
-#include "solver/fast/block_readers.hpp"
-#include "solver/fast/cell_grid.hpp"
+#include <memory>
+
 #include "solver/effects.hpp"
-#include "solver/fast/integrator_lanes.hpp"
 #include "solver/material.hpp"
 #include "solver/mesh.hpp"
-#include "solver/fast/neighbor_list.hpp"
+#include "solver/pair_list.hpp"
 #include "solver/particles.hpp"
 #include "solver/world_state.hpp"
 
@@ -38,11 +36,11 @@ struct WorldConfig {
   // meets every step costs more than it saves there, and far more when
   // other programs share the cores. Results do not depend on it.
   int parallel_min = 2048;
-  // Vectorised integrator and batched contact kernel (solver/*_lanes.hpp,
-  // contact_batch.hpp); false runs the straightforward per-particle and
-  // per-pair loops. Both give bit for bit the same results (tests check it).
+  // The batched, vectorised and threaded step of solver/fast/; false runs
+  // the plain per-pair and per-particle loops of world_step.cpp. Both give
+  // bit for bit the same results (tests check it).
   bool batched = true;
-  // Track each sphere's orientation q (spec section 7). It feeds back into
+  // Track each sphere's orientation q (docs/physics.md section 10). It feeds back into
   // nothing (spheres); the renderer shows it. Off, q stays as it was set and
   // the spin is advanced alone: x, v and w are bit for bit those of a run
   // with it on (tests check it). Codes like LIGGGHTS (fix nve/sphere) do not
@@ -64,11 +62,28 @@ struct Energies {
 // n / 64 rounded down to a power of two, at most 2048, so that a block
 // holds more layers of its tile column (fewer pairs cross a block border)
 // while a 2-core step still has some 50 blocks per thread to share out.
-// bench/ab.sh on bench_settle, medians of 3 (session 13): at 100,000 spheres
-// 1024 against 512 gave +3.8% / +2.5% (settling / bed) on one thread and
-// +2.1% / +2.1% on two (+3.4% / +3.7% without orientation), 2048 the same
-// as 1024; at 10,000, 1024 lost 3-5% on two threads and 256 lost 23% on one.
+// Larger blocks were faster only from about 100,000 spheres on, smaller
+// ones slower (bench/ab.sh).
 int block_size_for(std::size_t particles);
+
+struct StepMachinery;  // solver/fast/step_machinery.hpp
+
+// Owns the World's StepMachinery, copied with it. Its members are defined
+// in solver/fast/, so that this header does not depend on that folder.
+class MachineryHandle {
+ public:
+  MachineryHandle();
+  ~MachineryHandle();
+  MachineryHandle(const MachineryHandle& o);
+  MachineryHandle& operator=(const MachineryHandle& o);
+  MachineryHandle(MachineryHandle&&) noexcept;
+  MachineryHandle& operator=(MachineryHandle&&) noexcept;
+  StepMachinery& operator*() const { return *p_; }
+  StepMachinery* operator->() const { return p_.get(); }
+
+ private:
+  std::unique_ptr<StepMachinery> p_;
+};
 
 class World {
  public:
@@ -81,6 +96,9 @@ class World {
   // True when a sphere at x of radius R overlaps no particle and no active mesh element.
   bool is_free(const Vec3& x, double R) const;
 
+  // One time step, in phases (world_step.cpp): update_neighbours, then
+  // compute_forces and integrate (the plain path), or step_batched (the
+  // fast path: both at once, over blocks on threads), then the mesh moves.
   void step();
   // Builds the neighbour lists now if they are stale (otherwise the next step
   // does): energies() of a fresh world then sees its initial contacts.
@@ -96,13 +114,13 @@ class World {
   void set_group_active(int group, bool active);
   void set_group_centre(int group, const Vec3& centre);  // the point the group turns about
 
-  const Particles& particles() const { return p_; }
+  const Particles& particles() const { return particles_; }
   const Mesh& mesh() const { return mesh_; }
-  const WorldConfig& config() const { return cfg_; }
-  const ContactLaw& particle_law() const { return law_pp_; }
-  const ContactLaw& wall_law() const { return law_pw_; }
-  double dt() const { return cfg_.dt; }
-  double skin() const { return cfg_.skin; }
+  const WorldConfig& config() const { return config_; }
+  const ContactLaw& particle_law() const { return particle_law_; }
+  const ContactLaw& wall_law() const { return wall_law_; }
+  double dt() const { return config_.dt; }
+  double skin() const { return config_.skin; }
   double time() const { return time_; }
   std::int64_t step_count() const { return step_count_; }
   std::size_t removed() const { return removed_; }        // particles that left the domain
@@ -110,14 +128,14 @@ class World {
   std::int64_t rebuilds() const { return rebuilds_; }
   double max_speed() const { return max_speed_; }       // largest |v| after the last step
   // Steps in which some particle moved more than half its radius: it may
-  // have passed through a thin wall (spec section 8). Zero in a sound run.
+  // have passed through a thin wall (docs/physics.md section 11). Zero in a sound run.
   std::int64_t tunnelling_steps() const { return tunnelling_steps_; }
   // Whether the next step measures every particle's displacement since the
   // list build, or only bounds it from the speeds (it then reads less
-  // memory, and rebuilds at the same steps).
-  bool will_measure_displacements() const { return track_; }
-  // Particles with mesh candidates that the next step passes over: none of
-  // their candidates can be within reach yet (step_batched).
+  // memory, and rebuilds at the same steps). The plain path always measures.
+  bool will_measure_displacements() const;
+  // Particles with mesh candidates that the next batched step passes over:
+  // none of their candidates can be within reach yet.
   std::size_t mesh_rows_out_of_reach() const;
   std::size_t pair_count() const { return pairs_.size(); }
   // Bytes the solver holds (vector capacities), by what they hold.
@@ -134,9 +152,8 @@ class World {
 
   Energies energies() const;
   // The contact and mesh force and torque on each particle as the world
-  // stands: what the next step applies besides gravity and drag. The step
-  // keeps no whole-world force arrays; this costs a copy of the world and a
-  // force pass.
+  // stands: what the next step applies besides gravity and drag. This costs
+  // a copy of the world and a force pass.
   struct Forces {
     std::vector<Vec3> f, t;  // by particle index, as particles()
   };
@@ -145,104 +162,74 @@ class World {
   Vec3 angular_momentum() const;  // about the origin, spin included
 
  private:
-  template <unsigned E>
-  void step_impl();
-  template <unsigned E>
-  void forces_impl();
-  // The step (kStep) or the force pass of forces(), one per effect set.
-  template <bool kStep, std::size_t... E>
-  static constexpr std::array<void (World::*)(), sizeof...(E)> make_table(std::index_sequence<E...>) {
-    if constexpr (kStep)
-      return {&World::step_impl<canonical_effects(E)>...};
-    else
-      return {&World::forces_impl<canonical_effects(E)>...};
-  }
+  // What integrate measures for check_lists: the extremes of the
+  // particles' motion since the list build.
+  struct Motion {
+    double moved2 = 0, speed2 = 0;  // largest |x - x_built|^2 and |v|^2
+    Vec3 lo, hi;                    // componentwise extremes of x - x_built
+    int outside = 0;                // particles that ended outside the domain (NaN among them)
+  };
+
+  // The plain path (world_step.cpp): one function per phase, each run
+  // for the effect set of the run (with_effect_set).
+  void update_neighbours();
+  void compute_forces();
+  Motion integrate();
+  void check_lists(const Motion& m);  // rebuild at the next step when the skin is used up
   template <class EffectSet>
   void compute_forces();
   template <class EffectSet>
-  void step_batched();
-  template <class EffectSet, class Law>
-  void mesh_touches(std::size_t i, Law&& law);
-  template <class EffectSet>
-  void mesh_forces(std::size_t i, Vec3& f_i, Vec3& t_i);
-  bool mesh_row_far(std::size_t i);  // every candidate of i well out of reach: their springs erased
-  template <class EffectSet>
-  void mesh_forces_batched(std::size_t block, Vec3* f, Vec3* t);
-  template <class EffectSet>
-  void integrate();
-  // f and t: the forces and torques of the block's particles, at their indices.
+  void mesh_forces(std::size_t i);
   template <class EffectSet, bool kOrientation>
-  void integrate_block(std::size_t b, Vec3* f, Vec3* t, MotionTally& tally);
-  template <class EffectSet>
-  void integrate_block_number(std::size_t b, Vec3* f, Vec3* t);
-  // the places [first, last) of cross_owner_: reactions left in slots by earlier blocks
-  template <class EffectSet>
-  void add_cross_reactions(std::size_t first, std::size_t last, Vec3* f, Vec3* t) const;
-  bool parallel_step(std::int64_t blocks) const;  // a team of threads for this step (parallel_min)
-  std::size_t reset_thread_scratch();             // returns the thread count it is sized for
-  MotionTally merged_thread_tallies() const;
-  void finish_step(const MotionTally& tally);
-  double step_drift() const;                // no particle moved further in the last step
-  MotionTally displacement_tally() const;   // x - x_built of every particle, measured
-  bool mesh_moves() const;                  // some mesh group has a velocity or an angular velocity
-  // A displacement of at most D per particle changes min(2 max|x - x_built|,
-  // |hi - lo|) by at most 2 sqrt(3) D (each side of the box [lo, hi] by D).
-  static constexpr double kPairDrift = 3.4641016151377546 * (1 + 1e-12);
+  Motion integrate();
+
+  // The fast path (solver/fast/step_batched.cpp), and its helpers there
+  // and in solver/fast/neighbour_update.cpp.
+  void step_batched();
+  friend struct FastPath;
+
+  // Neighbour lists (solver/fast/neighbour_update.cpp): the lists, the
+  // cell bins and the fast path's blocks, rebuilt; sort: reorder the
+  // particles by cell first.
+  void rebuild(bool sort);
+  void request_measured_displacements();   // the next step measures x - x_built
+  void restore_machinery(double moved);    // what a rebuild derives, after restore()
+
+  // Shared by both paths (world.cpp, world_step.cpp).
+  void count_tunnelling(double speed2);    // tunnelling_steps_, when the fastest particle may have tunnelled
+  bool mesh_moves() const;                 // some mesh group has a velocity or an angular velocity
   void move_mesh();
   void update_face_normals();
-  void rebuild(bool sort);
   void remove_escaped();
-  void build_blocks();  // what the steps derive from the lists: blocks, slots, mesh rows
-  void mesh_row_gaps();  // mesh_row_gap_, at a rebuild
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  WorldConfig cfg_;
+  WorldConfig config_;
   Mesh mesh_;
-  Particles p_;
-  ContactLaw law_pp_, law_pw_;
+  Particles particles_;
+  ContactLaw particle_law_, wall_law_;
   double drag_coeff_ = 0;   // 6 pi eta: gamma_v = 6 pi eta R / m (Stokes, any density)
 
-  // Neighbour lists and what they were built from.
-  CellGrid grid_;
-  CellBins bins_, element_bins_;
+  // The candidate contacts with their springs (docs/physics.md section 12),
+  // and what they were built from.
   PairList pairs_, mesh_pairs_;
-  // The lists of the build before, their storage reused: a rebuild builds
-  // into them (swapped in) and carries the springs over from the lists they
-  // replace, which then wait here for the next rebuild.
-  PairList old_pairs_, old_mesh_pairs_;
-  ListScratch list_scratch_;                 // the rest of a rebuild's working storage
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
+  double binned_r_max_ = 0;          // largest radius at the last build
   std::vector<Vec3> face_n_;         // unit normal of each face, zero for points, segments and degenerate faces
-  std::vector<std::uint32_t> mesh_rows_;  // the particles with mesh candidates, ascending
-  std::vector<std::uint32_t> block_mesh_row_;  // per block, its first mesh row (a lookup, not a search per step)
-  std::vector<double> mesh_row_gap_;      // per mesh row: how far its particle may move, beyond reach of all
   bool need_rebuild_ = true, mesh_dirty_ = true;
-  double binned_r_max_ = 0;
+  // Largest particle displacement since the last build (or, on the fast
+  // path, a bound on it no smaller).
+  double moved_ = 0;
 
-  // Fixed force blocks: pairs whose j lies past i's block leave their
-  // reaction in a slot, gathered per particle in slot order after the loop.
-  std::vector<std::uint32_t> cross_start_;    // per block, first slot
-  std::vector<std::uint32_t> slot_place_;     // slot -> its place in cross_F_, cross_T_
-  std::vector<std::uint32_t> cross_owner_;    // place -> the particle that receives it (ascending)
-  std::vector<std::uint32_t> block_place_;    // per block, the first place its particles receive
-  std::vector<Vec3> cross_F_, cross_T_;
-  BlockReaders block_readers_;  // which blocks read which: step_batched integrates a block after its last reader
-  std::size_t block_size_ = 512;  // particles per block of the lists in use (build_blocks)
-  // Force and torque of each particle in the step (step scratch). step_batched
-  // uses them only for blocks that are integrated later, by another thread.
-  std::vector<Vec3> f_, t_;
-  // One per thread, a cache line apart: the extremes of its particles'
-  // motion, and the force and torque of the block it is on when that block
-  // is to be integrated by this thread at once (step_batched). These stay in
-  // the core's cache; the whole-world f_ and t_ would go out to memory and
-  // back every step.
-  struct alignas(64) ThreadScratch {
-    MotionTally tally;
-    std::vector<Vec3> f, t;
-  };
-  std::vector<ThreadScratch> thread_scratch_;
-  BlockQueue block_queue_;  // which thread force-computes which block
+  // The order of every force sum, the same on both paths and any thread
+  // count: particles are summed in blocks of block_size_ consecutive
+  // indices (the fast path's unit of work, set by the particle count); a
+  // pair whose j lies in a later block than i adds its reaction to j after
+  // j's own contacts and mesh forces.
+  std::size_t block_size_ = 512;
+  // Force and torque of each particle in the step.
+  std::vector<Vec3> force_, torque_;
+  // The plain path's reactions of pairs whose j lies in a later block, by pair.
+  std::vector<Vec3> later_reaction_F_, later_reaction_T_;
 
   std::vector<std::uint8_t> escaped_;
   std::vector<std::uint32_t> pending_order_;  // compaction by remove_escaped: old row of each particle
@@ -250,20 +237,13 @@ class World {
   std::int64_t step_count_ = 0, rebuilds_ = 0, last_sort_ = 0, tunnelling_steps_ = 0;
   std::size_t removed_ = 0, removed_nonfinite_ = 0;
   double max_speed_ = 0;
-  double r_small_ = 0;  // no larger than the smallest radius (the fast-particle check)
-  // The rebuild trigger without reading x_built every step: the last
-  // measured displacements since the build (the largest, and the pair bound
-  // of finish_step), how far any particle may have moved since (drift_),
-  // and whether the next step measures them (track_).
-  double moved_exact_ = 0, pairs_moved_exact_ = 0, drift_ = 0;
-  bool track_ = true;
-  // Largest particle displacement since the last build, or a bound on it.
-  double moved() const { return moved_exact_ + drift_; }
-  // How far any particle may have moved relative to the mesh since the build:
-  // infinite once the mesh has moved (its faces are no longer where the
-  // rows' gaps were measured).
-  double mesh_moved_bound() const { return mesh_dirty_ ? kInf : moved(); }
+  double smallest_radius_ = 0;  // no larger than the smallest radius (the tunnelling check)
   std::uint32_t next_id_ = 0;
+
+  // The speed machinery's state (solver/fast/step_machinery.hpp): cell
+  // bins, list scratch, cross-block reactions, block readers and queue,
+  // per-thread scratch, displacement bounds.
+  MachineryHandle machinery_;
 };
 
 }  // namespace tinydem

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "solver/mesh.hpp"
-#include "solver/fast/neighbor_list.hpp"
+#include "solver/pair_list.hpp"
 #include "solver/particles.hpp"
 
 namespace tinydem {

@@ -20,7 +20,8 @@ struct PairBatch {
   static constexpr bool kPairs = true;  // two bodies: T_j too
   int count = 0;
   // where each pair came from, for the scatter
-  std::uint32_t k[kBatch], i[kBatch], j[kBatch], slot[kBatch];
+  std::uint32_t k[kBatch], i[kBatch], j[kBatch];
+  std::uint32_t deferred[kBatch];  // where the reaction on j goes (StepMachinery::deferred_F), kNoIndex: straight to j
   // in: d = x_i - x_j, |d|^2, radii, inverse masses, v_i - v_j, w_i, w_j
   Lanes3<kBatch> d, dv, w_i, w_j;
   double dist2[kBatch], R_i[kBatch], R_j[kBatch], inv_m_i[kBatch], inv_m_j[kBatch];

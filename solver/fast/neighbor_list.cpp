@@ -11,13 +11,6 @@
 
 namespace tinydem {
 
-void PairList::size_history(unsigned effects) {
-  const std::size_t n = other.size();
-  u_s.resize((effects & kSliding) ? n : 0);
-  u_r.resize((effects & kRolling) ? n : 0);
-  u_t.resize((effects & kTwisting) ? n : 0);
-}
-
 std::size_t ListScratch::bytes() const {
   std::size_t b = (fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
                   sizeof(std::uint32_t) +

@@ -1,40 +1,23 @@
-// Verlet lists with a skin (spec section 9), in compressed rows: the pairs of
-// particle i are [start[i], start[i+1]), partners ascending. Each pair carries
-// its spring history, so history lookups never search.
+// Building the Verlet lists of solver/pair_list.hpp (docs/physics.md
+// section 12) from a cell grid: in fixed chunks of rows, in parallel, into
+// storage kept from build to build. The lists are the same whatever the
+// thread count.
 #pragma once
 #include <cstdint>
 #include <utility>
 #include <vector>
 
 #include "solver/fast/cell_grid.hpp"
-#include "solver/mesh.hpp"
 #include "solver/fast/parallel.hpp"
+#include "solver/mesh.hpp"
+#include "solver/pair_list.hpp"
 #include "solver/particles.hpp"
 
 namespace tinydem {
 
-constexpr std::uint32_t kNoIndex = 0xffffffffu;
-
-struct PairList {
-  std::vector<std::uint32_t> start{0};  // size N + 1
-  std::vector<std::uint32_t> other;     // partner particle j > i, or mesh element index
-  std::vector<Vec3> u_s, u_r;           // sliding and rolling springs (empty when the effect is off)
-  std::vector<double> u_t;              // twisting spring (empty when off)
-
-  std::size_t size() const { return other.size(); }
-  std::size_t rows() const { return start.size() - 1; }
-  // Sizes the springs of the effects on, without clearing them (carry_history writes every one).
-  void size_history(unsigned effects);
-  void erase_history(std::size_t k) {
-    if (!u_s.empty()) u_s[k] = {};
-    if (!u_r.empty()) u_r[k] = {};
-    if (!u_t.empty()) u_t[k] = 0;
-  }
-};
-
 // Working storage of a rebuild, kept from rebuild to rebuild: a long run
-// then allocates nothing per rebuild. Fresh pages cost a kernel fault each
-// (3.5% of a 100,000-sphere settling run's perf samples without it).
+// then allocates nothing per rebuild, and takes no kernel fault for fresh
+// pages.
 struct ListScratch {
   std::vector<std::uint32_t> fill, counts, index, target;
   std::vector<std::uint64_t> keys;  // the sort's (tile_order)

@@ -1,0 +1,399 @@
+// The fast path's step: compute_forces and integrate of world_step.cpp in
+// one pass over fixed blocks of particles, on threads. The touching pairs
+// of each block are gathered into batches for the vectorised kernel
+// (contact_batch.hpp) and their results added in pair order, so the sums
+// are those of compute_forces. A block is integrated as soon as every block
+// that reads its particles as partners has its forces (BlockReaders), by
+// the thread that finished the last of them, while its forces are still in
+// that core's cache. Each thread takes its own run of consecutive blocks,
+// the same from step to step, so that a block's state mostly stays with one
+// core, and then helps with what is left of the others (BlockQueue). A
+// block whose other readers are all done when it starts is integrated
+// right after its forces, by the same thread: its forces are summed in that
+// thread's scratch (which stays in cache) instead of the whole-world force
+// arrays (which, at 100,000 particles, go out to memory and back every
+// step).
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include <omp.h>
+
+#include "solver/contact.hpp"
+#include "solver/effects.hpp"
+#include "solver/fast/contact_batch.hpp"
+#include "solver/fast/fast_path.hpp"
+#include "solver/fast/integrator_lanes.hpp"
+#include "solver/fast/step_machinery.hpp"
+#include "solver/fast/wall_batch.hpp"
+#include "solver/integrator.hpp"
+#include "solver/mesh_contact.hpp"
+#include "solver/world.hpp"
+
+namespace tinydem {
+
+namespace {
+
+// A displacement of at most D per particle changes min(2 max|x - x_built|,
+// |hi - lo|) by at most 2 sqrt(3) D (each side of the box [lo, hi] by D).
+constexpr double kPairDrift = 3.4641016151377546 * (1 + 1e-12);
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+void World::step_batched() {
+  with_effect_set(config_.effects, [this](auto effects) { FastPath::step<decltype(effects)>(*this); });
+}
+
+bool FastPath::parallel_step(const World& w, std::int64_t blocks) {
+  return blocks > 1 && w.particles_.size() >= std::size_t(std::max(0, w.config_.parallel_min));
+}
+
+std::size_t FastPath::reset_thread_scratch(StepMachinery& m) {
+  const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
+  if (m.thread_scratch.size() < threads) m.thread_scratch.resize(threads);
+  for (StepMachinery::ThreadScratch& s : m.thread_scratch) s.tally = MotionTally{};
+  return threads;
+}
+
+MotionTally FastPath::merged_thread_tallies(const StepMachinery& m) {
+  MotionTally all;
+  for (const StepMachinery::ThreadScratch& s : m.thread_scratch) all.merge(s.tally);  // extremes and a count: any order
+  return all;
+}
+
+// How far any particle may have moved relative to the mesh since the build:
+// infinite once the mesh has moved (its faces are no longer where the rows'
+// gaps were measured).
+double FastPath::mesh_moved_bound(const World& w) { return w.mesh_dirty_ ? kInf : w.moved_; }
+
+template <class EffectSet>
+void FastPath::step(World& w) {
+  StepMachinery& m = *w.machinery_;
+  Particles& p = w.particles_;
+  PairList& pairs = w.pairs_;
+  const std::size_t n = p.size();
+  const std::size_t B = w.block_size_;
+  const std::int64_t blocks = std::int64_t(m.first_cross_pair.size()) - 1;
+  const double dt = w.config_.dt;
+  BlockReaders& readers = m.block_readers;
+  assert(readers.blocks() == std::size_t(std::max<std::int64_t>(blocks, 0)));
+  readers.reset();
+  const std::size_t threads = reset_thread_scratch(m);
+  for (StepMachinery::ThreadScratch& s : m.thread_scratch) {
+    s.f.resize(B);
+    if constexpr (EffectSet::rotation) s.t.resize(B);
+  }
+  const PairSources sources{p.v.data(),     p.w.data(),     p.R.data(),    p.inv_m.data(),
+                            pairs.u_s.data(), pairs.u_r.data(), pairs.u_t.data()};
+
+  // The pair loop's arrays as plain pointers: through the vectors, their
+  // data pointers would be reloaded after every store.
+  const Vec3* const x = p.x.data();
+  const double* const R = p.R.data();
+  const std::uint32_t* const start = pairs.start.data();
+  const std::uint32_t* const other = pairs.other.data();
+  const std::uint32_t* const deferred_of = m.deferred_of.data();
+  Vec3* const deferred_F = m.deferred_F.data();
+  Vec3* const deferred_T = m.deferred_T.data();
+
+  BlockQueue& queue = m.block_queue;
+  queue.rebalance(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
+#pragma omp parallel if (parallel_step(w, blocks))
+  {
+    const std::size_t me = std::size_t(omp_get_thread_num());
+    StepMachinery::ThreadScratch& scratch = m.thread_scratch[me];
+    std::size_t b;
+    while (queue.next(me, b)) {
+      const std::size_t lo = b * B, hi = std::min(n, lo + B);
+      // Only b itself left to read b: this thread integrates b right after its forces.
+      const bool integrate_here = readers.pending(b) == 1;
+      // Both indexed by particle: the scratch's first entry is particle lo's.
+      Vec3* const f = integrate_here ? scratch.f.data() - lo : w.force_.data();
+      Vec3* const t = !EffectSet::rotation ? nullptr : integrate_here ? scratch.t.data() - lo : w.torque_.data();
+      auto integrate = [&](std::size_t a) {
+        if (a == b)
+          integrate_block_number<EffectSet>(w, a, f, t);
+        else
+          integrate_block_number<EffectSet>(w, a, w.force_.data(), w.torque_.data());  // a waited for b: its forces are in force_
+      };
+      for (std::size_t i = lo; i < hi; ++i) {
+        f[i] = {};
+        if constexpr (EffectSet::rotation) t[i] = {};
+      }
+      PairBatch batch;
+      auto run_batch = [&] {
+        gather_lanes<EffectSet>(batch, sources);
+        contact_forces<EffectSet>(batch, w.particle_law_, dt);
+        for (int l = 0; l < batch.count; ++l) {
+          const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.deferred[l];
+          const Vec3 F = batch.F.get(l);
+          f[i] += F;
+          if constexpr (EffectSet::rotation) t[i] += batch.T_i.get(l);
+          if (s == kNoIndex) {
+            f[j] -= F;
+            if constexpr (EffectSet::rotation) t[j] += batch.T_j.get(l);
+          } else {
+            deferred_F[s] = F;
+            if constexpr (EffectSet::rotation) deferred_T[s] = batch.T_j.get(l);
+          }
+          if constexpr (EffectSet::sliding) pairs.u_s[k] = batch.u_s.get(l);
+          if constexpr (EffectSet::rolling) pairs.u_r[k] = batch.u_r.get(l);
+          if constexpr (EffectSet::twisting) pairs.u_t[k] = batch.u_t[l];
+        }
+        batch.count = 0;
+      };
+      std::uint32_t cross_pair = m.first_cross_pair[b];
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 x_i = x[i];
+        const double R_i = R[i];
+        for (std::uint32_t k = start[i], end = start[i + 1]; k < end; ++k) {
+          const std::uint32_t j = other[k];
+          const std::uint32_t s = j < hi ? kNoIndex : deferred_of[cross_pair++];
+          const Vec3 d = x_i - x[j];
+          const double reach = R_i + R[j], dist2 = norm2(d);
+          if (dist2 >= reach * reach) {  // within the skin, not touching
+            pairs.erase_history(k);
+            if (s != kNoIndex) {
+              deferred_F[s] = {};
+              if constexpr (EffectSet::rotation) deferred_T[s] = {};
+            }
+            continue;
+          }
+          const int l = batch.count++;
+          batch.k[l] = k;
+          batch.i[l] = std::uint32_t(i);
+          batch.j[l] = j;
+          batch.deferred[l] = s;
+          batch.d.set(l, d);
+          batch.dist2[l] = dist2;
+          if (batch.count == kBatch) run_batch();
+        }
+      }
+      run_batch();
+      // Mesh forces come last in each particle's sum, as in compute_forces:
+      // no pair after particle i's own row adds to f[i].
+      if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(w, b, f, t);
+      readers.finished(b, integrate);
+    }
+  }
+  assert(readers.complete());
+  finish_step(w, merged_thread_tallies(m));
+}
+
+// Every candidate of particle i well out of reach: their springs erased.
+[[gnu::always_inline]] inline bool FastPath::mesh_row_far(World& w, std::size_t i) {
+  const Vec3 x_i = w.particles_.x[i];
+  const double R_i = w.particles_.R[i];
+  PairList& mesh_pairs = w.mesh_pairs_;
+  const std::uint32_t k0 = mesh_pairs.start[i], k1 = mesh_pairs.start[i + 1];
+  bool far = true;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t e = mesh_pairs.other[k];
+    far &= plane_far(x_i, R_i, w.mesh_.elements[e], w.face_n_[e]);
+  }
+  if (far)
+    for (std::uint32_t k = k0; k < k1; ++k) mesh_pairs.erase_history(k);
+  return far;
+}
+
+// The mesh forces of the particles of a block through wall batches, added to f
+// and t in the order mesh_forces would add them.
+template <class EffectSet>
+void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t) {
+  StepMachinery& m = *w.machinery_;
+  const Particles& p = w.particles_;
+  PairList& mesh_pairs = w.mesh_pairs_;
+  WallBatch b;
+  auto run = [&] {
+    wall_forces<EffectSet>(b, w.wall_law_, w.config_.dt);
+    for (int l = 0; l < b.count; ++l) {
+      const std::uint32_t i = b.i[l], k = b.k[l];
+      f[i] += b.F.get(l);
+      if constexpr (EffectSet::rotation) t[i] += b.T_i.get(l);
+      if constexpr (EffectSet::sliding) mesh_pairs.u_s[k] = b.u_s.get(l);
+      if constexpr (EffectSet::rolling) mesh_pairs.u_r[k] = b.u_r.get(l);
+      if constexpr (EffectSet::twisting) mesh_pairs.u_t[k] = b.u_t[l];
+    }
+    b.count = 0;
+  };
+  // Rows whose particle has not moved far enough since the build to reach
+  // any candidate have nothing to do (mesh_row_gaps); none while the mesh
+  // moves (its faces are then no longer where the gaps were measured).
+  const double moved_since_build = mesh_moved_bound(w);
+  for (std::size_t r = m.block_mesh_row[block]; r < m.block_mesh_row[block + 1]; ++r) {
+    if (m.mesh_row_gap[r] > moved_since_build) continue;
+    const std::size_t i = m.mesh_rows[r];
+    if (mesh_row_far(w, i)) continue;  // no call, no touch storage
+    for_each_mesh_touch<EffectSet>(i, p, w.mesh_, w.face_n_, mesh_pairs, [&](const MeshTouch& touch) {
+      const MeshGroup& group = w.mesh_.groups[w.mesh_.elements[touch.e].group];
+      const int l = b.count++;
+      b.i[l] = std::uint32_t(i);
+      b.k[l] = touch.k;
+      b.set_geometry(l, touch.g);
+      b.dv.set(l, p.v[i] - surface_velocity(group, touch.c));
+      if constexpr (EffectSet::rotation) b.w_i.set(l, p.w[i]), b.w_j.set(l, group.angular_velocity);
+      if constexpr (EffectSet::sliding) b.u_s.set(l, mesh_pairs.u_s[touch.k]);
+      if constexpr (EffectSet::rolling) b.u_r.set(l, mesh_pairs.u_r[touch.k]);
+      if constexpr (EffectSet::twisting) b.u_t[l] = mesh_pairs.u_t[touch.k];
+      if (b.count == kBatch) run();
+    });
+  }
+  run();
+}
+
+// Block b, with the orientation setting of the run, its extremes into the
+// calling thread's tally.
+template <class EffectSet>
+void FastPath::integrate_block_number(World& w, std::size_t b, Vec3* f, Vec3* t) {
+  MotionTally& tally = w.machinery_->thread_scratch[std::size_t(omp_get_thread_num())].tally;
+  if (w.config_.orientation)
+    integrate_block<EffectSet, true>(w, b, f, t, tally);
+  else
+    integrate_block<EffectSet, false>(w, b, f, t, tally);
+}
+
+// Block b, particles [lo, hi): the reactions deferred by earlier blocks
+// (in their order) added to f and t, then semi-implicit Euler; the extremes
+// of their motion go into tally. The translation and the spin run over the
+// particle arrays, the rotation (with orientation) kLanes particles at a time.
+template <class EffectSet, bool kOrientation>
+void FastPath::integrate_block(World& w, std::size_t b, Vec3* f, Vec3* t, MotionTally& tally) {
+  StepMachinery& m = *w.machinery_;
+  Particles& p = w.particles_;
+  const WorldConfig& config = w.config_;
+  const std::size_t B = w.block_size_;
+  const std::size_t lo = b * B, hi = std::min(p.size(), lo + B);
+  const double dt = config.dt;
+  add_deferred_reactions<EffectSet>(m, m.first_deferred[b], m.first_deferred[b + 1], f, t);
+  const MotionArrays a{p.x.data(),        p.v.data(), p.w.data(),     f,           t,
+                       w.x_built_.data(), p.R.data(), p.inv_m.data(), p.inv_I.data(), w.drag_coeff_};
+  const int outside = tally.outside;
+  advance_translations<EffectSet>(a, lo, hi, config.gravity, dt, config.domain, tally, m.measure_displacements);
+  if (tally.outside != outside)
+    for (std::size_t i = lo; i < hi; ++i) w.escaped_[i] |= !config.domain.contains(p.x[i]);
+  if constexpr (EffectSet::rotation && !kOrientation) advance_spins<EffectSet>(a, lo, hi, dt);
+  if constexpr (EffectSet::rotation && kOrientation) {
+    for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
+      RotationLanes s;
+      const int count = int(std::min<std::size_t>(kLanes, hi - i0));
+      for (int l = 0; l < kLanes; ++l) {
+        const std::size_t i = i0 + (l < count ? l : 0);  // spare lanes repeat i0, dropped
+        s.w.set(l, p.w[i]);
+        s.q.set(l, p.q[i]);
+        s.T.set(l, t[i]);
+        s.inv_I[l] = p.inv_I[i];
+        s.gamma_v[l] = drag_rate<EffectSet>(w.drag_coeff_, p.R[i], p.inv_m[i]);
+      }
+      advance_rotation_lanes<EffectSet>(s, dt);
+      for (int l = 0; l < count; ++l) {
+        const std::size_t i = i0 + l;
+        if (s.large_angle[l]) {  // from the old q and w, still in the lanes
+          advance_rotation<EffectSet>(p.q[i], p.w[i], s.T.get(l) * s.inv_I[l], s.gamma_v[l], dt);
+        } else {
+          p.q[i] = s.q_new.get(l);
+          p.w[i] = s.w_new.get(l);
+        }
+      }
+    }
+  }
+}
+
+template <class EffectSet>
+void FastPath::add_deferred_reactions(const StepMachinery& m, std::size_t first, std::size_t last, Vec3* f,
+                                      Vec3* t) {
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = m.receiver[k];
+    f[i] -= m.deferred_F[k];
+    if constexpr (EffectSet::rotation) t[i] += m.deferred_T[k];
+  }
+}
+
+// check_lists of world_step.cpp without reading x_built every step: while
+// the bounds on the displacements (drift: how far any particle may have
+// moved since they were last measured) leave room in the skin, they give
+// the measured values' answer (no rebuild); beyond, the displacements are
+// measured, as the plain path does every step. So the lists are rebuilt at
+// the same steps.
+void FastPath::finish_step(World& w, const MotionTally& tally) {
+  StepMachinery& m = *w.machinery_;
+  const WorldConfig& config = w.config_;
+  w.max_speed_ = std::sqrt(tally.speed2);
+  w.count_tunnelling(tally.speed2);
+  auto pairs_moved_of = [](const MotionTally& t) {
+    return std::min(2 * std::sqrt(t.moved2), std::sqrt(norm2(t.hi - t.lo)));
+  };
+  const bool walls = config.effects & kMesh;
+  const double limit = config.skin * (1 - 1e-9);
+  const double step = step_drift(w);
+  if (m.measure_displacements) {
+    m.moved_exact = std::sqrt(tally.moved2);
+    m.pairs_moved_exact = pairs_moved_of(tally);
+    m.drift = 0;
+  } else {
+    // This step moved no particle further than dt |v|max, up to the
+    // roundings of dt v and of x + dt v (eps of the largest coordinate).
+    m.drift += step;
+    // Beyond the bounds the skin may be used up: measure, as the plain
+    // path does (written so that a NaN measures too).
+    if (!(m.pairs_moved_exact + kPairDrift * m.drift <= limit && (!walls || m.moved_exact + m.drift <= limit))) {
+      const MotionTally t = displacement_tally(w);
+      m.moved_exact = std::sqrt(t.moved2);
+      m.pairs_moved_exact = pairs_moved_of(t);
+      m.drift = 0;
+    }
+  }
+  w.moved_ = m.moved_exact + m.drift;
+  // With drift 0 these are the measured values; otherwise bounds on them
+  // below the skin, which give the measured values' answer (no rebuild).
+  const double pairs_moved = m.pairs_moved_exact + kPairDrift * m.drift;
+  if (pairs_moved > config.skin) w.need_rebuild_ = true;
+  if (walls && w.moved_ > config.skin) w.need_rebuild_ = true;
+  // The next step measures the displacements when eight more steps like this
+  // one could use up the skin, or when the mesh moves (move_mesh compares
+  // with moved_, which must then be measured). Either way the lists are
+  // rebuilt at the same steps; skipping saves reading x_built.
+  const double ahead = 8 * step;
+  m.measure_displacements =
+      w.mesh_moves() || !(pairs_moved + kPairDrift * ahead <= limit && (!walls || w.moved_ + ahead <= limit));
+  if (tally.outside) w.remove_escaped();
+}
+
+// No particle moved further in the last step.
+double FastPath::step_drift(const World& w) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  return w.config_.dt * w.max_speed_ * (1 + 1e-12) + 8 * eps * w.config_.domain.extent();
+}
+
+// x - x_built of every particle, measured.
+MotionTally FastPath::displacement_tally(const World& w) {
+  const Particles& p = w.particles_;
+  const std::int64_t n = std::int64_t(p.size());
+  double moved2 = 0, lo_x = MotionTally::kHuge, lo_y = lo_x, lo_z = lo_x, hi_x = -lo_x, hi_y = hi_x, hi_z = hi_x;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) \
+    reduction(max : moved2, hi_x, hi_y, hi_z) reduction(min : lo_x, lo_y, lo_z)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3 moved = p.x[i] - w.x_built_[i];
+    moved2 = std::max(moved2, norm2(moved));
+    lo_x = std::min(lo_x, moved.x), lo_y = std::min(lo_y, moved.y), lo_z = std::min(lo_z, moved.z);
+    hi_x = std::max(hi_x, moved.x), hi_y = std::max(hi_y, moved.y), hi_z = std::max(hi_z, moved.z);
+  }
+  MotionTally t;
+  t.moved2 = moved2;
+  t.lo = {lo_x, lo_y, lo_z};
+  t.hi = {hi_x, hi_y, hi_z};
+  return t;
+}
+
+std::size_t World::mesh_rows_out_of_reach() const {
+  const double bound = FastPath::mesh_moved_bound(*this);
+  const std::vector<double>& gaps = machinery_->mesh_row_gap;
+  return std::size_t(std::count_if(gaps.begin(), gaps.end(), [&](double g) { return g > bound; }));
+}
+
+bool World::will_measure_displacements() const { return machinery_->measure_displacements; }
+
+void World::request_measured_displacements() { machinery_->measure_displacements = true; }
+
+}  // namespace tinydem
