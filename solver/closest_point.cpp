@@ -1,4 +1,4 @@
-// Closest points on the mesh primitives (spec section 3).
+// Closest points on the mesh primitives (docs/physics.md section 3).
 #include <algorithm>
 #include <initializer_list>
 #include <limits>

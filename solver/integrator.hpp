@@ -1,4 +1,4 @@
-// Semi-implicit Euler and the quaternion update (spec sections 2 and 7).
+// Semi-implicit Euler and the quaternion update (docs/physics.md sections 2 and 10).
 #pragma once
 #include "solver/quat.hpp"
 #include "solver/vec3.hpp"

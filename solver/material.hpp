@@ -1,4 +1,4 @@
-// Materials and the pairwise constants of the contact law (spec section 4).
+// Materials and the pairwise constants of the contact law (docs/physics.md section 4).
 #pragma once
 #include <limits>
 

@@ -1,5 +1,5 @@
 // Mesh elements: point, segment, triangle, rectangle, each with a radius
-// (spec section 1). Rigid, of infinite mass; static unless their group moves.
+// (docs/physics.md section 1). Rigid, of infinite mass; static unless their group moves.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -22,8 +22,8 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
   id.push_back(id_);
 }
 
-// In place, without allocating a copy of each array (on a sort of 100,000
-// particles, fresh copies cost 30 ms in page faults). A compaction moves
+// In place, without allocating a copy of each array (fresh copies cost a
+// page fault per page on every sort). A compaction moves
 // each kept particle down; a permutation is followed cycle by cycle.
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();

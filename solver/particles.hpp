@@ -1,4 +1,4 @@
-// Particle state, structure of arrays (spec section 1). Index order is the
+// Particle state, structure of arrays (docs/physics.md section 1). Index order is the
 // solver's business (it sorts by cell); `id` is the stable identity.
 #pragma once
 #include <cstdint>

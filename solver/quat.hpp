@@ -1,5 +1,5 @@
 // Unit quaternions q = [w, (x, y, z)] rotating body-frame vectors into the
-// world frame: x_world = q x_body q*  (spec section 1).
+// world frame: x_world = q x_body q*  (docs/physics.md section 1).
 #pragma once
 #include "solver/vec3.hpp"
 
@@ -33,7 +33,7 @@ inline Quat renormalized(const Quat& q) {
 }
 
 // D(theta) = [cos|theta|, sin|theta| theta/|theta|]: the rotation by 2|theta|
-// about theta (spec section 7); the identity for a zero vector. Per-step
+// about theta (docs/physics.md section 10); the identity for a zero vector. Per-step
 // angles are small: below 0.01 rad the Taylor series of cos a and sin(a)/a in
 // a^2, cut after the a^8 terms, are exact to round-off (the next terms are
 // below 1e-27) and need neither sqrt nor sincos.

@@ -1,4 +1,4 @@
-// Time-step estimates and Hertz closed forms (spec section 8).
+// Time-step estimates and Hertz closed forms (docs/physics.md section 11).
 #pragma once
 #include "solver/material.hpp"
 

@@ -1,9 +1,9 @@
-// World construction, particles in and out, neighbour-list rebuilds.
+// World construction, particles in and out, the events, the mesh's motion,
+// the removal of particles that left the domain.
 #include "solver/world.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include "solver/effects.hpp"

@@ -2,10 +2,7 @@
 // step. The solver never knows where its input came from or where its
 // frames go; events edit it between steps through the small API below.
 #pragma once
-#include <array>
 #include <cstdint>
-#include <limits>
-#include <utility>
 #include <vector>
 
 #include <memory>
@@ -78,11 +75,11 @@ class MachineryHandle {
   MachineryHandle& operator=(const MachineryHandle& o);
   MachineryHandle(MachineryHandle&&) noexcept;
   MachineryHandle& operator=(MachineryHandle&&) noexcept;
-  StepMachinery& operator*() const { return *p_; }
-  StepMachinery* operator->() const { return p_.get(); }
+  StepMachinery& operator*() const { return *owned_; }
+  StepMachinery* operator->() const { return owned_.get(); }
 
  private:
-  std::unique_ptr<StepMachinery> p_;
+  std::unique_ptr<StepMachinery> owned_;
 };
 
 class World {

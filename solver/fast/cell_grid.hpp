@@ -1,4 +1,4 @@
-// Linked cells over the scene's domain box (spec section 9). The grid is
+// Linked cells over the scene's domain box (docs/physics.md section 12). The grid is
 // sized by the domain, never by where the particles are; its cells are at
 // least the requested edge, and made larger if the domain would need more
 // than max_cells of them.
@@ -44,7 +44,7 @@ struct CellGrid {
 // its vertical contacts and most of its lateral ones stay inside it. In
 // plain row-by-row order a block is part of one layer, and every contact
 // with the layer above goes to another block, through memory (the
-// cross-block slots of world.hpp).
+// deferred reactions of step_machinery.hpp).
 constexpr int kTile = 8;
 // keys: scratch, kept by the caller (fresh pages cost a kernel fault each).
 // Each key is the particle's place in the order above packed with its index

@@ -44,11 +44,10 @@ struct PairSources {
 // Fills the lanes [0, b.count) whose i, j, k, d and dist2 are set: radii,
 // inverse masses, v_i - v_j, w_i, w_j and the springs, by a scalar load and
 // store per value and lane. Vectorised, the loop becomes one vector gather
-// per value and 4 or 8 lanes, and on the Zen 5 host this was measured on a
-// gather cost more than its elements' loads and stores (docs/performance.md,
-// session 14; on a Zen 4, session 10, the two were even): hence no
-// vectorisation here, and no inlining into the vectorised force loop, whose
-// options differ.
+// per value and 4 or 8 lanes, and a gather can cost more than its
+// elements' loads and stores (docs/performance.md): hence no vectorisation
+// here, and no inlining into the vectorised force loop, whose options
+// differ.
 #if defined(__clang__)
 #define TINYDEM_NOT_VECTORISED
 #else

@@ -21,11 +21,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-MachineryHandle::MachineryHandle() : p_(new StepMachinery) {}
+MachineryHandle::MachineryHandle() : owned_(new StepMachinery) {}
 MachineryHandle::~MachineryHandle() = default;
-MachineryHandle::MachineryHandle(const MachineryHandle& o) : p_(new StepMachinery(*o.p_)) {}
+MachineryHandle::MachineryHandle(const MachineryHandle& o) : owned_(new StepMachinery(*o.owned_)) {}
 MachineryHandle& MachineryHandle::operator=(const MachineryHandle& o) {
-  if (this != &o) *p_ = *o.p_;
+  if (this != &o) *owned_ = *o.owned_;
   return *this;
 }
 MachineryHandle::MachineryHandle(MachineryHandle&&) noexcept = default;
@@ -164,22 +164,19 @@ void World::rebuild(bool sort) {
 
 void FastPath::build_blocks(World& w) {
   StepMachinery& m = *w.machinery_;
-  const Particles& particles_ = w.particles_;
-  const PairList& pairs_ = w.pairs_;
-  const PairList& mesh_pairs_ = w.mesh_pairs_;
-  const WorldConfig& config_ = w.config_;
-  std::size_t& block_size_ = w.block_size_;
-  const std::size_t n = particles_.size();
-  block_size_ = std::size_t(config_.block_size > 0 ? config_.block_size : block_size_for(n));
-  const std::size_t B = block_size_;
+  const PairList& pairs = w.pairs_;
+  const PairList& mesh_pairs = w.mesh_pairs_;
+  const std::size_t n = w.particles_.size();
+  w.block_size_ = std::size_t(w.config_.block_size > 0 ? w.config_.block_size : block_size_for(n));
+  const std::size_t B = w.block_size_;
   const std::size_t blocks = (n + B - 1) / B;
   m.first_cross_pair.assign(blocks + 1, 0);
   std::vector<std::uint32_t>& target = m.list_scratch.target;  // per cross pair, in pair order: its j
   std::vector<std::uint32_t> last_read(blocks);
-  // Per block its partners beyond it (counted, then listed in block order)
-  // and the last block it reads.
-  const std::uint32_t* const start = pairs_.start.data();
-  const std::uint32_t* const other = pairs_.other.data();
+  // Per block its cross pairs, those whose j lies past the block (counted,
+  // then listed in block order), and the last block it reads.
+  const std::uint32_t* const start = pairs.start.data();
+  const std::uint32_t* const other = pairs.other.data();
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
@@ -201,8 +198,9 @@ void FastPath::build_blocks(World& w) {
       if (other[k] >= hi) target[to++] = other[k];
   }
   m.block_readers.set(std::move(last_read));
-  // Places are grouped by receiving particle, ascending, each particle's in
-  // slot order: a block's gather then reads one run of places in sequence.
+  // The deferred reactions are grouped by receiving particle, ascending,
+  // each particle's in pair order: a block then reads one run of them in
+  // sequence.
   std::vector<std::uint32_t>& first = m.list_scratch.counts;
   first.assign(n + 1, 0);
   for (std::uint32_t j : target) ++first[j + 1];
@@ -211,22 +209,22 @@ void FastPath::build_blocks(World& w) {
   for (std::size_t b = 0; b <= blocks; ++b) m.first_deferred[b] = first[std::min(n, b * B)];
   m.deferred_of.resize(target.size());
   m.receiver.resize(target.size());
-  for (std::size_t s = 0; s < target.size(); ++s) {
-    const std::uint32_t place = first[target[s]]++;
-    m.deferred_of[s] = place;
-    m.receiver[place] = target[s];
+  for (std::size_t c = 0; c < target.size(); ++c) {
+    const std::uint32_t entry = first[target[c]]++;
+    m.deferred_of[c] = entry;
+    m.receiver[entry] = target[c];
   }
   // resize, not assign: assign would reallocate to the exact size whenever
-  // the count grows. Not zeroed: every step writes every slot before its
-  // reactions are read (zeroed here by one thread, the other's places would
-  // be fetched from that thread's cache at the next step).
+  // the count grows. Not zeroed: every step writes every entry before it is
+  // read (zeroed here by one thread, the other thread's entries would be
+  // fetched from this thread's cache at the next step).
   m.deferred_F.resize(target.size());
-  m.deferred_T.resize((config_.effects & kRotation) ? target.size() : 0);
+  m.deferred_T.resize((w.config_.effects & kRotation) ? target.size() : 0);
   m.mesh_rows.clear();
   m.mesh_row_gap.clear();
-  if (mesh_pairs_.rows() == n)
+  if (mesh_pairs.rows() == n)
     for (std::size_t i = 0; i < n; ++i)
-      if (mesh_pairs_.start[i] != mesh_pairs_.start[i + 1]) {
+      if (mesh_pairs.start[i] != mesh_pairs.start[i + 1]) {
         m.mesh_rows.push_back(std::uint32_t(i));
         m.mesh_row_gap.push_back(-kInf);  // until mesh_row_gaps(): never skipped
       }
@@ -243,26 +241,22 @@ void FastPath::build_blocks(World& w) {
 // positions of the build (-inf where some candidate has no face plane, a
 // point or a segment). The springs of candidates beyond reach now are
 // erased here, as the coming step would erase them: a row that step_batched
-// then skips (its gap larger than moved()) has only empty springs, and its
+// then skips (its gap larger than moved_) has only empty springs, and its
 // forces are zero, as they would be if it were visited.
 void FastPath::mesh_row_gaps(World& w) {
   StepMachinery& m = *w.machinery_;
-  const Particles& particles_ = w.particles_;
-  PairList& mesh_pairs_ = w.mesh_pairs_;
-  const Mesh& mesh_ = w.mesh_;
-  const std::vector<Vec3>& face_n_ = w.face_n_;
-  const std::vector<Vec3>& x_built_ = w.x_built_;
+  PairList& mesh_pairs = w.mesh_pairs_;
   const std::int64_t rows = std::int64_t(m.mesh_rows.size());
 #pragma omp parallel for schedule(static) if (rows > kParallelMin)
   for (std::int64_t r = 0; r < rows; ++r) {
     const std::size_t i = m.mesh_rows[r];
     double gap = kInf;
-    for (std::uint32_t k = mesh_pairs_.start[i]; k < mesh_pairs_.start[i + 1]; ++k) {
-      const std::uint32_t e = mesh_pairs_.other[k];
-      const Element& el = mesh_.elements[e];
-      const double margin = plane_margin(x_built_[i], particles_.R[i], el, face_n_[e]);
-      if (margin > 0) mesh_pairs_.erase_history(k);  // what plane_far says
-      gap = std::min(gap, norm2(face_n_[e]) > 0 ? margin : -kInf);
+    for (std::uint32_t k = mesh_pairs.start[i]; k < mesh_pairs.start[i + 1]; ++k) {
+      const std::uint32_t e = mesh_pairs.other[k];
+      const Element& el = w.mesh_.elements[e];
+      const double margin = plane_margin(w.x_built_[i], w.particles_.R[i], el, w.face_n_[e]);
+      if (margin > 0) mesh_pairs.erase_history(k);  // what plane_far says
+      gap = std::min(gap, norm2(w.face_n_[e]) > 0 ? margin : -kInf);
     }
     m.mesh_row_gap[r] = gap;
   }
