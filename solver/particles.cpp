@@ -2,8 +2,7 @@
 
 #include <cassert>
 #include <cmath>
-
-#include "solver/fast/parallel.hpp"
+#include <cstdint>
 
 namespace tinydem {
 
@@ -47,7 +46,10 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     a.resize(n);
     if (a.capacity() - n > n / 4) a.shrink_to_fit();  // once, after push_back's growth or a large compaction
   };
-  // The arrays are independent: each is moved by one thread, the largest first.
+  // The arrays are independent: each is moved by one thread, the largest
+  // first, for more particles than a team of threads costs to wake (the
+  // threshold of solver/fast/parallel.hpp).
+  constexpr std::int64_t kParallelMin = 2048;
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
   for (int a = 0; a < 8; ++a) switch (a) {
       case 0: apply(q); break;
