@@ -25,7 +25,11 @@ MachineryHandle::MachineryHandle() : owned_(new StepMachinery) {}
 MachineryHandle::~MachineryHandle() = default;
 MachineryHandle::MachineryHandle(const MachineryHandle& o) : owned_(new StepMachinery(*o.owned_)) {}
 MachineryHandle& MachineryHandle::operator=(const MachineryHandle& o) {
-  if (this != &o) *owned_ = *o.owned_;
+  if (this == &o) return *this;
+  if (owned_)
+    *owned_ = *o.owned_;
+  else
+    owned_.reset(new StepMachinery(*o.owned_));  // this one was moved from
   return *this;
 }
 MachineryHandle::MachineryHandle(MachineryHandle&&) noexcept = default;
