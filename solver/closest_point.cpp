@@ -1,9 +1,9 @@
-// Closest points on the mesh primitives (spec section 3).
+// Closest points on the mesh primitives (docs/physics.md section 3).
 #include <algorithm>
 #include <initializer_list>
 #include <limits>
 
-#include "mesh.hpp"
+#include "solver/mesh.hpp"
 
 namespace tinydem {
 

@@ -1,12 +1,12 @@
 // Mesh elements: point, segment, triangle, rectangle, each with a radius
-// (spec section 1). Rigid, of infinite mass; static unless their group moves.
+// (docs/physics.md section 1). Rigid, of infinite mass; static unless their group moves.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
-#include "quat.hpp"
-#include "vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

@@ -13,9 +13,12 @@
 // element through the point has that point as its own closest.
 #pragma once
 #include <cstdint>
+#include <vector>
 
-#include "contact.hpp"
-#include "mesh.hpp"
+#include "solver/contact.hpp"
+#include "solver/mesh.hpp"
+#include "solver/pair_list.hpp"
+#include "solver/particles.hpp"
 
 namespace tinydem {
 
@@ -39,14 +42,16 @@ inline bool plane_far(const Vec3& x, double R, const Element& e, const Vec3& fac
   return plane_margin(x, R, e, face_n) > 0;
 }
 
-// Geometry of particle (x, R) against element e; false when they do not touch.
-inline bool mesh_touch(const Vec3& x, double R, const Element& e, MeshTouch& t) {
+// Geometry of particle (x, R, inverse mass inv_m) against element e, a wall
+// (docs/physics.md section 3); false when they do not touch.
+inline bool mesh_touch(const Vec3& x, double R, double inv_m, const Element& e, MeshTouch& t) {
   t.c = closest_point(e, x);
   const Vec3 d = x - t.c;
   const double reach = R + e.radius, dist2 = norm2(d);
   if (dist2 >= reach * reach) return false;
   // The face normal stands in for n only at dist = 0: not computed otherwise.
-  touching_geometry(d, dist2, R, e.radius, dist2 > 0 ? Vec3{0, 0, 1} : face_normal(e), t.g);
+  const Vec3 n_coincident = dist2 > 0 ? Vec3{0, 0, 1} : face_normal(e);
+  t.g = contact_geometry<Partner::Wall>(d, dist2, R, e.radius, inv_m, 0.0, n_coincident);
   return true;
 }
 
@@ -64,6 +69,7 @@ inline void one_sided_geometry(const Vec3& x, double R, double R_e, const Vec3& 
   t.g.delta = R + R_e - s;
   t.g.r_i = std::max(0.0, R - 0.5 * t.g.delta);
   t.g.r_j = std::max(0.0, R_e - 0.5 * t.g.delta);
+  t.g.R_roll = std::max(0.0, t.g.r_i);  // a wall's R_roll is r_i (docs/physics.md section 3)
 }
 
 // Sets covered_by on the ghosts among t[0..n) and returns how many touches
@@ -94,6 +100,56 @@ inline int resolve_ghost_touches(MeshTouch* t, int n, const Mesh& mesh, double t
 inline int covering_touch(const MeshTouch* t, int a) {
   for (int guard = 0; t[a].covered_by >= 0 && guard < 64; ++guard) a = t[a].covered_by;
   return a;
+}
+
+// Particle i against the mesh: every candidate's geometry first, ghost
+// touches dropped (their springs passed on to the touch that covers them
+// when that one is new), then law(touch) on each kept touch, in order.
+// face_n: each element's unit face normal (zero for points and segments).
+template <class EffectSet, class Law>
+inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& mesh,
+                                const std::vector<Vec3>& face_n, PairList& mesh_pairs, Law&& law) {
+  constexpr int kMaxTouches = 32;
+  union Storage {  // left uninitialised: the touches are filled as found
+    MeshTouch t;
+    Storage() {}
+  } storage[kMaxTouches];
+  MeshTouch* const touch = &storage[0].t;
+  static_assert(sizeof(Storage) == sizeof(MeshTouch));
+  int n = 0;
+  const Vec3 x_i = p.x[i];
+  const double R_i = p.R[i];
+  for (std::uint32_t k = mesh_pairs.start[i]; k < mesh_pairs.start[i + 1]; ++k) {
+    const std::uint32_t e = mesh_pairs.other[k];
+    const Element& el = mesh.elements[e];
+    const bool far = plane_far(x_i, R_i, el, face_n[e]);
+    MeshTouch& t = touch[n < kMaxTouches ? n : kMaxTouches - 1];
+    if (far || n == kMaxTouches || !mesh_touch(x_i, R_i, p.inv_m[i], el, t)) {
+      mesh_pairs.erase_history(k);  // no contact (or beyond the touches one sphere can have)
+      continue;
+    }
+    if (const int sides = mesh.groups[el.group].sides; sides != 0 && norm2(face_n[e]) > 0)
+      one_sided_geometry(x_i, R_i, el.radius, double(sides) * face_n[e], t);
+    t.k = k;
+    t.e = e;
+    t.covered_by = -1;
+    ++n;
+  }
+  if (n > 1) resolve_ghost_touches(touch, n, mesh, 1e-9 * R_i);
+  for (int a = 0; a < n; ++a) {
+    const MeshTouch& t = touch[a];
+    if (t.covered_by < 0) continue;
+    const std::uint32_t keep = touch[covering_touch(touch, a)].k;
+    if constexpr (EffectSet::sliding)
+      if (norm2(mesh_pairs.u_s[keep]) == 0) mesh_pairs.u_s[keep] = mesh_pairs.u_s[t.k];
+    if constexpr (EffectSet::rolling)
+      if (norm2(mesh_pairs.u_r[keep]) == 0) mesh_pairs.u_r[keep] = mesh_pairs.u_r[t.k];
+    if constexpr (EffectSet::twisting)
+      if (mesh_pairs.u_t[keep] == 0) mesh_pairs.u_t[keep] = mesh_pairs.u_t[t.k];
+    mesh_pairs.erase_history(t.k);
+  }
+  for (int a = 0; a < n; ++a)
+    if (touch[a].covered_by < 0) law(touch[a]);
 }
 
 }  // namespace tinydem

@@ -1,9 +1,8 @@
-#include "particles.hpp"
+#include "solver/particles.hpp"
 
 #include <cassert>
 #include <cmath>
-
-#include "parallel.hpp"
+#include <cstdint>
 
 namespace tinydem {
 
@@ -22,8 +21,8 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
   id.push_back(id_);
 }
 
-// In place, without allocating a copy of each array (on a sort of 100,000
-// particles, fresh copies cost 30 ms in page faults). A compaction moves
+// In place, without allocating a copy of each array (fresh copies cost a
+// page fault per page on every sort). A compaction moves
 // each kept particle down; a permutation is followed cycle by cycle.
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
@@ -47,7 +46,10 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     a.resize(n);
     if (a.capacity() - n > n / 4) a.shrink_to_fit();  // once, after push_back's growth or a large compaction
   };
-  // The arrays are independent: each is moved by one thread, the largest first.
+  // The arrays are independent: each is moved by one thread, the largest
+  // first, for more particles than a team of threads costs to wake (the
+  // threshold of solver/fast/parallel.hpp).
+  constexpr std::int64_t kParallelMin = 2048;
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
   for (int a = 0; a < 8; ++a) switch (a) {
       case 0: apply(q); break;

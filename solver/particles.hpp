@@ -1,11 +1,11 @@
-// Particle state, structure of arrays (spec section 1). Index order is the
+// Particle state, structure of arrays (docs/physics.md section 1). Index order is the
 // solver's business (it sorts by cell); `id` is the stable identity.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "quat.hpp"
-#include "vec3.hpp"
+#include "solver/quat.hpp"
+#include "solver/vec3.hpp"
 
 namespace tinydem {
 

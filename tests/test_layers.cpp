@@ -121,7 +121,6 @@ TEST_CASE("the layer rule sees what it checks", "[layers]") {
     for (const std::string& layer : layers) {
       if (layer.empty()) continue;
       const fs::path dir = kRoot / top / layer;
-      if (top == "solver" && !fs::exists(dir)) continue;  // solver/fast is optional
       INFO(dir.string());
       CHECK(fs::is_directory(dir));
     }

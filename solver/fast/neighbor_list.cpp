@@ -1,4 +1,4 @@
-#include "neighbor_list.hpp"
+#include "solver/fast/neighbor_list.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,17 +6,10 @@
 
 #include <omp.h>
 
-#include "block_queue.hpp"
-#include "effects.hpp"
+#include "solver/fast/block_queue.hpp"
+#include "solver/effects.hpp"
 
 namespace tinydem {
-
-void PairList::size_history(unsigned effects) {
-  const std::size_t n = other.size();
-  u_s.resize((effects & kSliding) ? n : 0);
-  u_r.resize((effects & kRolling) ? n : 0);
-  u_t.resize((effects & kTwisting) ? n : 0);
-}
 
 std::size_t ListScratch::bytes() const {
   std::size_t b = (fill.capacity() + counts.capacity() + index.capacity() + target.capacity()) *
