@@ -1,5 +1,7 @@
 // Conserved and monitored quantities (docs/physics.md section 13).
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "solver/contact.hpp"
 #include "solver/mesh_contact.hpp"
@@ -51,6 +53,65 @@ Energies World::energies() const {
     }
   }
   return e;
+}
+
+std::vector<ContactReport> World::contacts() const {
+  std::vector<ContactReport> out;
+  const Particles& p = particles_;
+  const std::size_t n = p.size();
+  auto report = [&](std::size_t i, std::int64_t id_j, std::int64_t element, const ContactGeometry& g, const Vec3& F) {
+    ContactReport c;
+    c.id_i = p.id[i];
+    c.id_j = id_j;
+    c.element = element;
+    c.overlap = g.delta;
+    c.normal = g.n;
+    c.point = p.x[i] - g.r_i * g.n;
+    c.force = F;
+    c.normal_force = dot(F, g.n);
+    c.tangential_force = norm(F - c.normal_force * g.n);
+    out.push_back(c);
+  };
+  with_effect_set(config_.effects, [&](auto effects) {
+    using EffectSet = decltype(effects);
+    const Vec3 up{0, 0, 1};
+    for (std::size_t i = 0; i < pairs_.rows() && i < n; ++i)
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+        const std::uint32_t j = pairs_.other[k];
+        ContactGeometry g;
+        if (!contact_geometry(p.x[i], p.R[i], p.x[j], p.R[j], up, g, p.inv_m[i], p.inv_m[j])) continue;
+        // Copies of the springs: the report changes nothing.
+        Vec3 u_s = pairs_.u_s.empty() ? Vec3{} : pairs_.u_s[k], u_r = pairs_.u_r.empty() ? Vec3{} : pairs_.u_r[k];
+        double u_t = pairs_.u_t.empty() ? 0.0 : pairs_.u_t[k];
+        ContactSprings springs;
+        if constexpr (EffectSet::sliding) springs.u_s = &u_s;
+        if constexpr (EffectSet::rolling) springs.u_r = &u_r;
+        if constexpr (EffectSet::twisting) springs.u_t = &u_t;
+        const ContactResult r = contact_force<EffectSet>(g, particle_law_, p.v[i] - p.v[j], p.w[i], p.w[j], config_.dt, springs);
+        report(i, p.id[j], -1, g, r.F);
+      }
+    if constexpr (EffectSet::mesh) {
+      PairList mesh_pairs = mesh_pairs_;  // for_each_mesh_touch erases the springs of pairs apart
+      for (std::size_t i = 0; i < mesh_pairs.rows() && i < n; ++i)
+        for_each_mesh_touch<EffectSet>(i, p, mesh_, face_n_, mesh_pairs, [&](const MeshTouch& t) {
+          const MeshGroup& group = mesh_.groups[mesh_.elements[t.e].group];
+          ContactSprings springs;
+          Vec3 u_s = mesh_pairs.u_s.empty() ? Vec3{} : mesh_pairs.u_s[t.k];
+          Vec3 u_r = mesh_pairs.u_r.empty() ? Vec3{} : mesh_pairs.u_r[t.k];
+          double u_t = mesh_pairs.u_t.empty() ? 0.0 : mesh_pairs.u_t[t.k];
+          if constexpr (EffectSet::sliding) springs.u_s = &u_s;
+          if constexpr (EffectSet::rolling) springs.u_r = &u_r;
+          if constexpr (EffectSet::twisting) springs.u_t = &u_t;
+          const ContactResult r = contact_force<EffectSet>(t.g, wall_law_, p.v[i] - surface_velocity(group, t.c), p.w[i],
+                                                           group.angular_velocity, config_.dt, springs);
+          report(i, -1, t.e, t.g, r.F);
+        });
+    }
+  });
+  std::sort(out.begin(), out.end(), [](const ContactReport& a, const ContactReport& b) {
+    return std::tie(a.id_i, a.id_j, a.element) < std::tie(b.id_i, b.id_j, b.element);
+  });
+  return out;
 }
 
 Vec3 World::momentum() const {

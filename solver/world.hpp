@@ -45,6 +45,19 @@ struct WorldConfig {
   bool orientation = true;
 };
 
+// One contact as the next step's force pass sees it (World::contacts).
+struct ContactReport {
+  std::uint32_t id_i = 0;          // the particle (its stable id)
+  std::int64_t id_j = -1;          // the other particle's id; -1 against the mesh
+  std::int64_t element = -1;       // the mesh element; -1 between particles
+  double overlap = 0;              // delta, m
+  Vec3 point;                      // contact point: x_i - r_i n
+  Vec3 normal;                     // unit, from j (or the element) towards i
+  Vec3 force;                      // on i (j receives -force), N
+  double normal_force = 0;         // force . normal: > 0 pushes apart
+  double tangential_force = 0;     // |force - normal_force normal|
+};
+
 struct Energies {
   double kinetic = 0;     // translational, sum 1/2 m v^2
   double rotational = 0;  // sum 1/2 I w^2
@@ -155,6 +168,10 @@ class World {
     std::vector<Vec3> f, t;  // by particle index, as particles()
   };
   Forces forces() const;
+  // Every touching contact with the force the next step applies to it
+  // (docs/physics.md sections 3-9; the springs as they are, not changed), by
+  // the ids of its particles: the force network, and the contact output.
+  std::vector<ContactReport> contacts() const;
   Vec3 momentum() const;
   Vec3 angular_momentum() const;  // about the origin, spin included
 

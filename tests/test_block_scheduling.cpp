@@ -1,8 +1,8 @@
 // How step_batched schedules its blocks.
-// BlockReaders (solver/block_readers.hpp): blocks finished in any order, on
+// BlockReaders (solver/fast/block_readers.hpp): blocks finished in any order, on
 // any number of threads, are each advanced exactly once, never before every
 // block that reads them has finished, and all of them by the end.
-// BlockQueue (solver/block_queue.hpp): every block is handed out exactly
+// BlockQueue (solver/fast/block_queue.hpp): every block is handed out exactly
 // once, a thread alone runs its own run first, in order, and the runs of
 // threads that never come are taken by the others.
 #include <omp.h>
