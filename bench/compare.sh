@@ -62,7 +62,7 @@ build="${BUILD:-$root/build}"
 if [ "$report" = 1 ] && [ ! -s "$out/results.tsv" ]; then
   echo "compare.sh: --report $out: no results.tsv there" >&2; exit 2
 fi
-if [ -z "$out" ]; then out="$(mktemp -d /tmp/tinydem-compare.XXXXXX)"; fi
+if [ -z "$out" ]; then out="$(mktemp -d -t tinydem-compare.XXXXXX)"; fi
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 results="$out/results.tsv"
