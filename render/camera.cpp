@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -14,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 // 25 degrees above the horizon (for up = +z).
 constexpr double kAzimuth = 30 * kPi / 180, kElevation = 25 * kPi / 180;
 // The frame fills this share of the view's height or width.
-constexpr double kFill = 0.9;
+constexpr double kFill = 0.94;
 
 glm::dvec3 g(const Vec3& v) { return {v.x, v.y, v.z}; }
 
@@ -25,29 +26,73 @@ glm::dvec3 horizontal_x(const glm::dvec3& up) {
   return glm::normalize(e);
 }
 
-// The eye of the automatic camera: along the default direction, as close as
-// possible with every corner of the frame inside the view.
-glm::dvec3 automatic_eye(const CameraSpec& c, double aspect) {
+// The corners of the frame: of the box, or of the octagonal prism that
+// frame_cut leaves of it when up is along an axis.
+std::vector<glm::dvec3> frame_corners(const CameraSpec& c) {
+  const glm::dvec3 lo = g(c.frame.lo), hi = g(c.frame.hi), centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  const glm::dvec3 up = glm::normalize(g(c.up));
+  int axis = -1;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(up[k]) > 0.999) axis = k;
+  std::vector<glm::dvec3> out;
+  if (axis < 0 || !(c.frame_cut < 2)) {
+    for (int k = 0; k < 8; ++k) out.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+    return out;
+  }
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  const double e = std::clamp(c.frame_cut, 1.0, 2.0) - 1;  // the octagon's vertices: (1, e) and (e, 1)
+  for (int level = 0; level < 2; ++level)
+    for (int k = 0; k < 8; ++k) {
+      const double a = k & 4 ? e : 1, b = k & 4 ? 1 : e;
+      glm::dvec3 p = centre;
+      p[axis] = level ? hi[axis] : lo[axis];
+      p[i] += (k & 1 ? a : -a) * half[i];
+      p[j] += (k & 2 ? b : -b) * half[j];
+      out.push_back(p);
+    }
+  return out;
+}
+
+// Where the camera stands and the point it looks at, at time 0.
+struct Placement {
+  glm::dvec3 eye, look;
+};
+
+// The automatic camera: it looks along the default direction, from where the
+// projection of the frame box's corners is as large as the view allows,
+// centred (the point looked at moves off the target, across the line of
+// sight, by as much as perspective and elevation make the box lopsided).
+// In the view's coordinates about the target (u right, t up, s forward), the
+// eye at (eu, et, -d) sees a corner when |u - eu| <= tan_x (s + d), and the
+// same for t: the four planes of the view each give a bound on d, and the
+// smallest d that keeps all corners inside puts the eye midway between them.
+Placement automatic_placement(const CameraSpec& c, double aspect) {
   const glm::dvec3 up = glm::normalize(g(c.up)), target = g(c.target);
   const glm::dvec3 e1 = horizontal_x(up), e2 = glm::cross(up, e1);
   const glm::dvec3 back =  // from the target towards the eye
       std::cos(kElevation) * (std::sin(kAzimuth) * e1 - std::cos(kAzimuth) * e2) + std::sin(kElevation) * up;
-  const glm::dvec3 right = glm::normalize(glm::cross(-back, up)), top = glm::cross(right, -back);
+  const glm::dvec3 forward = -back;
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, up)), top = glm::cross(right, forward);
   const double tan_y = kFill * std::tan(0.5 * c.fov_deg * kPi / 180), tan_x = aspect * tan_y;
-  double distance = 0;
-  for (int k = 0; k < 8; ++k) {
-    const glm::dvec3 corner{k & 1 ? c.frame.hi.x : c.frame.lo.x, k & 2 ? c.frame.hi.y : c.frame.lo.y,
-                            k & 4 ? c.frame.hi.z : c.frame.lo.z};
+  double right_x = -1e300, left_x = -1e300, top_y = -1e300, bottom_y = -1e300;
+  for (const glm::dvec3& corner : frame_corners(c)) {
     const glm::dvec3 r = corner - target;
-    distance = std::max(distance, glm::dot(r, back) + std::max(std::abs(glm::dot(r, right)) / tan_x,
-                                                               std::abs(glm::dot(r, top)) / tan_y));
+    const double u = glm::dot(r, right), t = glm::dot(r, top), s = glm::dot(r, forward);
+    right_x = std::max(right_x, u - tan_x * s);
+    left_x = std::max(left_x, -u - tan_x * s);
+    top_y = std::max(top_y, t - tan_y * s);
+    bottom_y = std::max(bottom_y, -t - tan_y * s);
   }
-  return target + distance * back;
+  const double d = std::max({(right_x + left_x) / (2 * tan_x), (top_y + bottom_y) / (2 * tan_y), 1e-9});
+  const glm::dvec3 shift = 0.5 * (right_x - left_x) * right + 0.5 * (top_y - bottom_y) * top;
+  return {target + shift - d * forward, target + shift};
 }
 
-glm::dvec3 eye_at_start(const CameraSpec& c, double aspect) {
-  return c.automatic ? automatic_eye(c, aspect) : g(c.position);
+Placement placement_at_start(const CameraSpec& c, double aspect) {
+  return c.automatic ? automatic_placement(c, aspect) : Placement{g(c.position), g(c.target)};
 }
+
+glm::dvec3 eye_at_start(const CameraSpec& c, double aspect) { return placement_at_start(c, aspect).eye; }
 
 }  // namespace
 
@@ -78,8 +123,10 @@ View camera_view(const CameraSpec& c, double aspect, double time) {
   const glm::dvec3 up = glm::normalize(g(c.up)), target = g(c.target);
   const double angle = c.orbit_deg_per_s * time * kPi / 180;
   const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, up);
-  const glm::dvec3 eye = target + glm::dvec3(turn * glm::dvec4(eye_at_start(c, aspect) - target, 0.0));
-  return make_view(eye, target, up, c.fov_deg, c.frame, aspect);
+  const Placement p = placement_at_start(c, aspect);  // eye and the point looked at turn together
+  const glm::dvec3 eye = target + glm::dvec3(turn * glm::dvec4(p.eye - target, 0.0));
+  const glm::dvec3 look = target + glm::dvec3(turn * glm::dvec4(p.look - target, 0.0));
+  return make_view(eye, look, up, c.fov_deg, c.frame, aspect);
 }
 
 View camera_view(const RenderSettings& s, double time) {

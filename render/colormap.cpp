@@ -33,7 +33,11 @@ glm::vec3 id_color(std::uint32_t id) {
   return rgb(kPalette[(h >> 16) % 9]);
 }
 
+glm::vec3 species_color(std::uint32_t species) { return rgb(kPalette[species % 9]); }
+
 glm::vec3 uniform_color() { return rgb(0x3B7DD8); }
+
+glm::vec3 network_color() { return rgb(0xE8112D); }
 
 double normalized(double value, double lo, double hi) {
   if (!(hi > lo)) return 0.5;

@@ -24,6 +24,13 @@ struct Span {
   bool empty() const { return size == 0; }
 };
 
+// A contact between two particles: their ROW indices into the frame's
+// columns (not ids) and the magnitude of the normal force, N.
+struct Contact {
+  std::uint32_t a = 0, b = 0;
+  double fn = 0;
+};
+
 struct FrameInput {
   // Particle columns of equal length; `id` may be empty (then the row index
   // is the id). Spheres are drawn in id order, whatever the column order.
@@ -32,6 +39,11 @@ struct FrameInput {
   Span<Quat> q;      // body -> world
   Span<Vec3> v;      // may be empty unless colouring by speed
   Span<std::uint32_t> id;
+  Span<std::uint32_t> species;  // may be empty unless colouring by species
+  Span<double> value;           // may be empty unless colouring by value (a per-particle quantity)
+  // Particle-particle contacts, any order (mesh contacts are left out): the
+  // force network, and colours by force. May be empty.
+  Span<Contact> contacts;
   const Mesh* mesh = nullptr;  // elements of inactive groups are not drawn
 
   double time = 0;

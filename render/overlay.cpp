@@ -59,24 +59,82 @@ std::string format(const char* f, double x) {
   return buffer;
 }
 
-void info_panel(Painter& p, const RenderSettings& s, const FrameInput& f) {
-  std::vector<std::string> lines;
-  if (!s.title.empty()) lines.push_back(s.title);
-  lines.push_back((f.has_time ? "t = " + format("%.4g", f.time) + " s   " : "") + "frame " + std::to_string(f.frame));
-  lines.push_back(std::to_string(f.count()) + (f.count() == 1 ? " particle" : " particles"));
+// The widest text of the same shape as s: each digit the widest digit.
+std::string widest_digits(std::string s) {
+  char widest = '0';
+  for (char c = '0'; c <= '9'; ++c) {
+    char a[2] = {c, 0}, b[2] = {widest, 0};
+    if (stb_easy_font_width(a) > stb_easy_font_width(b)) widest = c;
+  }
+  for (char& c : s)
+    if (c >= '0' && c <= '9') c = widest;
+  return s;
+}
 
+// One line of the panel: pieces of text, each left-aligned at its x or,
+// for numbers, right-aligned in a field that fits the widest the run shows.
+struct Piece {
+  std::string text;
+  float x, width;  // its field; right-aligned when width > 0
+};
+
+void info_panel(Painter& p, const RenderSettings& s, const FrameInput& f) {
+  const OverlayLayout& l = s.layout;
   const float u = p.unit, margin = 6 * u, pad = 3 * u;
-  float w = 0;
-  for (const std::string& l : lines) w = std::max(w, p.width(l));
+  // A number right-aligned in a field as wide as the widest of now and most.
+  auto field = [&](std::vector<Piece>& line, float& x, const std::string& now, const std::string& most) {
+    const float w = std::max(p.width(now), p.width(widest_digits(most)));
+    line.push_back({now, x, w});
+    x += w;
+  };
+  auto label = [&](std::vector<Piece>& line, float& x, const std::string& text) {
+    line.push_back({text, x, 0});
+    x += p.width(text);
+  };
+
+  std::vector<std::vector<Piece>> lines;
+  std::vector<float> widths;
+  if (!s.title.empty()) {
+    lines.push_back({{s.title, 0, 0}});
+    widths.push_back(p.width(s.title));
+  }
+  {
+    std::vector<Piece> line;
+    float x = 0;
+    if (f.has_time) {
+      label(line, x, "t = ");
+      field(line, x, time_text(f.time, l.frame_interval), time_text(std::max(l.max_time, f.time), l.frame_interval));
+      label(line, x, " s   ");
+    }
+    label(line, x, "frame ");
+    field(line, x, std::to_string(f.frame), std::to_string(std::max(l.max_frame, f.frame)));
+    lines.push_back(line);
+    widths.push_back(x);
+  }
+  {
+    std::vector<Piece> line;
+    float x = 0;
+    const long long n = static_cast<long long>(f.count());
+    field(line, x, std::to_string(n), std::to_string(std::max(l.max_count, n)));
+    label(line, x, std::max(l.max_count, n) == 1 ? " particle" : " particles");
+    lines.push_back(line);
+    widths.push_back(x);
+  }
+
+  const float w = *std::max_element(widths.begin(), widths.end());
   const float h = (kLine * (lines.size() - 1) + 7) * u;
   p.quad(margin, margin, margin + w + 2 * pad, margin + h + 2 * pad, kPanel);
-  for (std::size_t k = 0; k < lines.size(); ++k) p.text(margin + pad, margin + pad + kLine * u * k, lines[k]);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    for (const Piece& q : lines[k]) {
+      const float x = q.width > 0 ? q.x + q.width - p.width(q.text) : q.x;
+      p.text(margin + pad + x, margin + pad + kLine * u * k, q.text);
+    }
 }
 
 // In the bottom right corner: the name and unit, the bar (viridis from hi at
 // the top to lo at the bottom) and the two ends of the range.
 void color_bar(Painter& p, const RenderSettings& s, int width, int height) {
-  const std::string name = s.color_by == ColorBy::Speed ? "speed m/s" : "radius m";
+  const std::string name = color_bar_label(s);
   const std::string hi = format("%.3g", s.range_hi), lo = format("%.3g", s.range_lo);
   const float u = p.unit, margin = 6 * u, pad = 3 * u, bar_w = 6 * u;
   const float bar_h = std::max(0.3f * height, 3 * kLine * u);
@@ -99,13 +157,45 @@ void color_bar(Painter& p, const RenderSettings& s, int width, int height) {
 
 }  // namespace
 
+int time_decimals(double frame_interval) {
+  if (!(frame_interval > 0) || !std::isfinite(frame_interval)) return -1;
+  int d = 0;
+  while (d < 9 && std::pow(10.0, -d) > frame_interval * (1 + 1e-9)) ++d;
+  // An interval such as 0.25 s or 0.125 s shows exactly, with up to two more.
+  for (int e = d; e <= std::min(d + 2, 9); ++e) {
+    const double scaled = frame_interval * std::pow(10.0, e);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-6 * scaled) return e;
+  }
+  return d;
+}
+
+std::string time_text(double time, double frame_interval) {
+  const int d = time_decimals(frame_interval);
+  if (d < 0) return format("%.4g", time);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", d, time);
+  std::string t = buffer;
+  if (t.find_first_not_of("-0.") == std::string::npos && t[0] == '-') t.erase(0, 1);  // no "-0.00"
+  return t;
+}
+
+std::string color_bar_label(const RenderSettings& s) {
+  switch (s.color_by) {
+    case ColorBy::Radius: return "radius m";
+    case ColorBy::Speed: return "speed m/s";
+    case ColorBy::Force: return "force N";
+    case ColorBy::Value: return s.value_name.empty() ? "value" : s.value_name;
+    default: return "";
+  }
+}
+
 std::vector<OverlayVertex> overlay_geometry(const RenderSettings& s, const FrameInput& f, int width, int height,
                                             float unit) {
   std::vector<OverlayVertex> out;
   if (!s.overlay) return out;
   Painter p{out, unit};
   info_panel(p, s, f);
-  if (s.color_by == ColorBy::Radius || s.color_by == ColorBy::Speed) color_bar(p, s, width, height);
+  if (!color_bar_label(s).empty()) color_bar(p, s, width, height);
   return out;
 }
 

@@ -1,10 +1,13 @@
 // The overlay: scene name, simulated time, frame number and particle count
 // in the top left corner; the colour bar, when colours map a quantity, in the
-// bottom right one.
+// bottom right one. With settings.layout the panel keeps one size for a whole
+// run and the numbers are right-aligned in fields as wide as the widest the
+// run shows; times are rounded to the decimals the frame interval needs.
 // Text from stb_easy_font (a built-in vector font made of rectangles).
 #pragma once
 #include <GL/glcorearb.h>
 
+#include <string>
 #include <vector>
 
 #include "render/frame_input.hpp"
@@ -16,6 +19,15 @@ struct OverlayVertex {
   float pos[2];    // pixels from the top left
   float color[4];
 };
+
+// The decimals a time needs on a grid of frame_interval (1/30 s: 2, 0.1 s: 1,
+// 0.25 s: 2), -1 when the interval is not known (0).
+int time_decimals(double frame_interval);
+// The time as the overlay prints it: rounded to those decimals (4
+// significant digits when the interval is not known).
+std::string time_text(double time, double frame_interval);
+// The colour bar's label ("speed m/s", ...): empty when colours map no quantity.
+std::string color_bar_label(const RenderSettings& s);
 
 // Triangles for a width x height target; unit is the size of a font pixel.
 std::vector<OverlayVertex> overlay_geometry(const RenderSettings& s, const FrameInput& f, int width, int height,

@@ -4,7 +4,8 @@
 //      into the picture, its depth also kept apart;
 //   3. sphere index and exact depth at each pixel centre, over the mesh;
 //   4. spheres lit once per pixel from the indices, blended over the picture;
-//   5. translucent faces back to front, then the overlay; read back.
+//   5. the force network over the spheres; translucent faces back to
+//      front, then the overlay; read back.
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render/force_network.hpp"
 #include "render/framebuffers.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_program.hpp"
@@ -33,6 +35,7 @@ void validate(const RenderSettings& s) {
   if (!(norm(c.up) > 0)) fail("up must not be zero");
   if (!(c.frame.lo.x <= c.frame.hi.x && c.frame.lo.y <= c.frame.hi.y && c.frame.lo.z <= c.frame.hi.z))
     fail("frame box must have lo <= hi");
+  if (!(c.frame_cut >= 1 && c.frame_cut <= 2)) fail("frame_cut must be in [1, 2]");
   if (!c.automatic && norm(cross(c.position - c.target, c.up)) == 0)
     fail("camera position must differ from the target, off the up axis through it");
   for (std::size_t k = 0; k < s.cues.size(); ++k) {
@@ -44,6 +47,13 @@ void validate(const RenderSettings& s) {
       fail("camera cue " + std::to_string(k) + ": position must differ from the target, off the up axis");
   }
   if (!(s.mesh_opacity >= 0 && s.mesh_opacity <= 1)) fail("mesh_opacity must be in [0, 1]");
+  for (int k = 0; k < 3; ++k)
+    if (!(s.background[k] >= 0 && s.background[k] <= 1)) fail("background must be RGB in [0, 1]");
+  if (!(s.force_scale > 0) || !std::isfinite(s.force_scale)) fail("force_scale must be a positive force");
+  const OverlayLayout& l = s.layout;
+  if (!(l.frame_interval >= 0 && l.max_time >= 0 && l.max_frame >= 0 && l.max_count >= 0) ||
+      !std::isfinite(l.frame_interval) || !std::isfinite(l.max_time))
+    fail("overlay layout values must be finite and >= 0");
 }
 
 // The shadow map has about 0.6 texels per picture pixel: shadows are soft
@@ -56,8 +66,6 @@ float font_unit(int height) { return std::max(1.0f, std::floor(height / 240.0f))
 glm::mat4 f(const glm::dmat4& m) { return glm::mat4(m); }
 glm::vec3 f(const glm::dvec3& v) { return glm::vec3(v); }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr float kBackground[3] = {0.93f, 0.94f, 0.95f};
 
 }  // namespace
 
@@ -150,7 +158,8 @@ Image Renderer::render(const FrameInput& frame) {
 
   // 2. Background and opaque mesh, multisampled.
   t.bind_mesh();
-  glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
+  glClearColor(static_cast<float>(s.background.x), static_cast<float>(s.background.y),
+               static_cast<float>(s.background.z), 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   m.mesh.draw_opaque(e);
@@ -163,7 +172,10 @@ Image Renderer::render(const FrameInput& frame) {
   glDisable(GL_DEPTH_TEST);
   m.spheres.shade(e, t.index_texture(), t.mesh_depth_texture());
 
-  // 5. Translucent faces over everything opaque; the overlay on top.
+  // 5. The force network over the spheres (opaque, one colour: the order of
+  // the contacts does not matter); translucent faces over everything
+  // opaque; the overlay on top.
+  if (s.force_network) m.overlay.draw(network_geometry(frame, s, v, s.width, s.height), s.width, s.height);
   glEnable(GL_DEPTH_TEST);
   m.mesh.draw_translucent(e);
   glDisable(GL_DEPTH_TEST);

@@ -8,6 +8,9 @@ const char* color_by_name(ColorBy c) {
     case ColorBy::Radius: return "radius";
     case ColorBy::Speed: return "speed";
     case ColorBy::Uniform: return "none";
+    case ColorBy::Force: return "force";
+    case ColorBy::Species: return "species";
+    case ColorBy::Value: return "value";
   }
   return "?";
 }

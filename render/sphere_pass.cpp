@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "render/colormap.hpp"
+#include "render/force_network.hpp"
 #include "render/gl_program.hpp"
 #include "render/shaders.hpp"
 
@@ -13,9 +14,13 @@ namespace tinydem::render {
 
 namespace {
 
-glm::vec3 base_color(const FrameInput& f, const RenderSettings& s, std::size_t i, std::uint32_t id) {
+glm::vec3 base_color(const FrameInput& f, const RenderSettings& s, std::size_t i, std::uint32_t id,
+                     const std::vector<double>& force) {
   switch (s.color_by) {
     case ColorBy::Id: return id_color(id);
+    case ColorBy::Species: return species_color(f.species.empty() ? 0 : f.species[i]);
+    case ColorBy::Force: return viridis(normalized(force[i], s.range_lo, s.range_hi));
+    case ColorBy::Value: return viridis(f.value.empty() ? 0.0 : normalized(f.value[i], s.range_lo, s.range_hi));
     case ColorBy::Radius: return viridis(normalized(f.R[i], s.range_lo, s.range_hi));
     case ColorBy::Speed: return viridis(f.v.empty() ? 0.0 : normalized(norm(f.v[i]), s.range_lo, s.range_hi));
     case ColorBy::Uniform: break;
@@ -49,12 +54,13 @@ std::vector<SphereInstance> pack_spheres(const FrameInput& f, const RenderSettin
   if (!f.id.empty() && !std::is_sorted(f.id.data, f.id.data + n))
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return f.id[a] < f.id[b]; });
 
+  const std::vector<double> force = s.color_by == ColorBy::Force ? particle_forces(f) : std::vector<double>{};
   std::vector<SphereInstance> out(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order[k];
     const Vec3& x = f.x[i];
     const Quat& q = f.q[i];
-    const glm::vec3 c = base_color(f, s, i, id_of(i));
+    const glm::vec3 c = base_color(f, s, i, id_of(i), force);
     out[k] = {{static_cast<float>(x.x - origin.x), static_cast<float>(x.y - origin.y),
                static_cast<float>(x.z - origin.z), static_cast<float>(f.R[i])},
               {static_cast<float>(q.w), static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)},

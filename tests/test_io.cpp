@@ -83,7 +83,7 @@ struct ValueSource {
     return normalized(q);
   }
   Vec3 vec() { return {any(), any(), any()}; }
-  ParticleRow row() { return {vec(), positive(), vec(), unit_quaternion(), vec()}; }
+  ParticleRow row() { return {-1, vec(), positive(), vec(), unit_quaternion(), vec()}; }
 };
 
 void require_bitwise_equal(const ParticleRow& a, const ParticleRow& b) {
@@ -97,7 +97,9 @@ void require_bitwise_equal(const ParticleRow& a, const ParticleRow& b) {
   }
 }
 
-const std::string kHeader = std::string(kParticleCsvHeader) + "\n";
+// The reading tests below write files without the id column (the format
+// before it, still read); the id column has its own test.
+const std::string kHeader = std::string(kParticleCsvHeaderWithoutId) + "\n";
 const std::string kRow = "1,2,3,0.5,0,0,0,1,0,0,0,0,0,0\n";
 
 // The message of the InputError that reading text as a CSV frame throws.
@@ -130,10 +132,40 @@ TEST_CASE("CSV frames round-trip bit for bit", "[io]") {
     require_bitwise_equal(rows[i], back[i]);
   }
   const std::string text = read_file(path);
-  CHECK(text.rfind(kHeader, 0) == 0);
+  CHECK(text.rfind(std::string(kParticleCsvHeader) + "\n", 0) == 0);
   write_particles_csv(path, back);
   CHECK(read_file(path) == text);
   CHECK(dir.entries() == 1);  // no temporary file left
+}
+
+TEST_CASE("CSV frames carry each particle's id, and files without ids still read", "[io]") {
+  TempDir dir;
+  const std::string path = dir.file("frame.csv");
+  ParticleTable rows(3);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].R = 0.001;
+    rows[k].x = {0.01 * double(k), 0, 0};
+  }
+  rows[0].id = 4, rows[1].id = 7, rows[2].id = 12;  // particles 0-3 and others have left
+  write_particles_csv(path, rows);
+  const std::string text = read_file(path);
+  CHECK(text.rfind("id,x,y,z,R,", 0) == 0);
+  CHECK(text.find("\n7,") != std::string::npos);
+  const ParticleTable back = read_particles_csv(path);
+  REQUIRE(back.size() == 3);
+  CHECK(back[0].id == 4);
+  CHECK(back[1].id == 7);
+  CHECK(back[2].id == 12);
+  CHECK(back[2].x == rows[2].x);
+  // A row without ids gets none (-1); written again, its row number.
+  write_raw(path, std::string(kParticleCsvHeaderWithoutId) + "\n1,2,3,0.5,4,5,6,1,0,0,0,7,8,9\n");
+  const ParticleTable old = read_particles_csv(path);
+  REQUIRE(old.size() == 1);
+  CHECK(old[0].id == -1);
+  CHECK(old[0].x == Vec3{1, 2, 3});
+  // A bad id is an error naming the column.
+  write_raw(path, std::string(kParticleCsvHeader) + "\n-3,1,2,3,0.5,4,5,6,1,0,0,0,7,8,9\n");
+  CHECK_THROWS_WITH(read_particles_csv(path), Catch::Contains("column 1 (id)"));
 }
 
 TEST_CASE("CSV frames: header only, CRLF, blank lines and a missing final newline", "[io]") {
@@ -146,7 +178,7 @@ TEST_CASE("CSV frames: header only, CRLF, blank lines and a missing final newlin
   write_particles_csv(path, {});
   CHECK(read_particles_csv(path).empty());
 
-  write_raw(path, std::string(kParticleCsvHeader) + "\r\n\r\n1,2,3,0.5,4,5,6,1,0,0,0,7,8,9\r\n  \r\n" +
+  write_raw(path, std::string(kParticleCsvHeaderWithoutId) + "\r\n\r\n1,2,3,0.5,4,5,6,1,0,0,0,7,8,9\r\n  \r\n" +
                       " -1 , 2e-3 ,3,\t0.25,0,0,0,0,0,0,1,0,0,0");
   const ParticleTable rows = read_particles_csv(path);
   REQUIRE(rows.size() == 2);
@@ -393,7 +425,8 @@ TEST_CASE("VTP frames are well-formed PolyData with the particle arrays", "[io]"
   REQUIRE(connectivity.size() == 7);
   REQUIRE(offsets.size() == 7);
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const ParticleRow back{{x[3 * i], x[3 * i + 1], x[3 * i + 2]},
+    const ParticleRow back{-1,
+                           {x[3 * i], x[3 * i + 1], x[3 * i + 2]},
                            R[i],
                            {v[3 * i], v[3 * i + 1], v[3 * i + 2]},
                            {q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]},

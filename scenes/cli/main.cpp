@@ -22,7 +22,8 @@ namespace {
 const char* const kDescription = "tinydem: a compact discrete element method (DEM) solver";
 const char* const kFooter =
     "tinydem COMMAND --help (or tinydem help COMMAND) lists the options of COMMAND; docs/ has the details.\n"
-    "Exit codes: 0 ok, 1 failure (an image comparison or mesh check included), 2 bad input, 130 interrupted.";
+    "Exit codes: 0 ok, 1 failure (a run that failed or was not clean, an image comparison, a mesh check),\n"
+    "2 bad input (one line, nothing written), 130 interrupted (docs/stability.md).";
 
 // CLI11's help with "usage: tinydem run SCENE [options]" and the arguments as
 // they are named (SCENE, [COMMAND]), without their types.

@@ -149,6 +149,22 @@ std::string read_file(const std::string& path, std::uintmax_t max_bytes) {
 }
 
 void remove_stale_temporaries(const std::string& dir) {
+  // Whether process pid no longer runs: there is none, or it is a zombie (it
+  // has exited and waits for its parent to collect it, and kill(pid, 0)
+  // still succeeds): its state in /proc/PID/stat, the field after the
+  // command name in parentheses (which may itself hold ')'), is Z or X.
+  auto gone = [](pid_t pid) {
+    if (::kill(pid, 0) != 0) return errno == ESRCH;
+    const std::string stat_path = "/proc/" + std::to_string(pid) + "/stat";
+    std::FILE* f = std::fopen(stat_path.c_str(), "r");
+    if (!f) return false;  // no /proc: take it as running
+    char text[1024];
+    const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+    std::fclose(f);
+    text[n] = '\0';
+    const char* close = std::strrchr(text, ')');
+    return close && close[1] == ' ' && (close[2] == 'Z' || close[2] == 'X');
+  };
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
@@ -157,7 +173,7 @@ void remove_stale_temporaries(const std::string& dir) {
     const std::string digits = name.substr(at + 4);
     if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+    if (pid > 0 && pid != ::getpid() && gone(pid)) std::filesystem::remove(entry.path(), ec);
   }
 }
 

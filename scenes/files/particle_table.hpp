@@ -1,6 +1,9 @@
 // Particle state as it is stored in CSV frames and read back by
-// `particles_file`: columns x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz (q0 scalar).
+// `particles_file`: columns id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz (q0
+// scalar; id the particle's stable id). Files without the id column (the
+// format before it) read too.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,7 @@
 namespace tinydem {
 
 struct ParticleRow {
+  std::int64_t id = -1;  // the particle's stable id; -1: not known (a file without ids)
   Vec3 x;
   double R = 0;
   Vec3 v;
@@ -19,8 +23,10 @@ struct ParticleRow {
 
 using ParticleTable = std::vector<ParticleRow>;
 
-// The header line of the format, without a newline.
+// The header line of the format, without a newline, and that of files
+// without the id column (read, never written).
 extern const char* const kParticleCsvHeader;
+extern const char* const kParticleCsvHeaderWithoutId;
 
 // Reads a CSV frame; throws InputError naming the file and line on any
 // malformed row, wrong column count, non-finite value, radius <= 0 or a

@@ -1,6 +1,9 @@
-// CSV frames of particle state: x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz.
+// CSV frames of particle state: id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz
+// (files without the id column read too).
 #include <array>
+#include <cerrno>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +17,8 @@
 
 namespace tinydem {
 
-const char* const kParticleCsvHeader = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
+const char* const kParticleCsvHeader = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
+const char* const kParticleCsvHeaderWithoutId = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
 
 namespace {
 
@@ -85,53 +89,71 @@ std::vector<std::string_view> split(std::string_view line, char separator) {
   }
 }
 
-std::string column_label(int k) { return "column " + std::to_string(k + 1) + " (" + kColumnNames[k] + ")"; }
-
-double parse_number(std::string_view field, int k, const Where& at) {
-  const std::string text(trim(field));
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size())
-    at.fail(column_label(k) + ": expected a number, found " + quoted(field));
-  if (!std::isfinite(value)) at.fail(column_label(k) + ": expected a finite number, found " + quoted(field));
-  return value;
-}
-
 // q as read, if it is unit to round-off; normalised if it is unit to kUnitTolerance.
-Quat unit_quaternion(const Quat& q, const Where& at) {
+Quat unit_quaternion(const Quat& q, int shift, const Where& at) {
   const double n2 = norm2(q);
   if (!(std::abs(std::sqrt(n2) - 1) <= kUnitTolerance)) {
     char found[32];
     std::snprintf(found, sizeof found, "%.9g", std::sqrt(n2));
-    at.fail(std::string("columns 8-11 (q0..q3): expected a unit quaternion (|q| = 1 to 1e-6), found |q| = ") +
-            found);
+    at.fail("columns " + std::to_string(8 + shift) + "-" + std::to_string(11 + shift) +
+            " (q0..q3): expected a unit quaternion (|q| = 1 to 1e-6), found |q| = " + found);
   }
   return std::abs(n2 - 1) <= kRoundOff ? q : normalized(q);
 }
 
-ParticleRow parse_row(std::string_view line, const Where& at) {
-  const std::vector<std::string_view> fields = split(line, ',');
-  if (fields.size() != kColumns)
-    at.fail("expected " + std::to_string(kColumns) + " columns " + kParticleCsvHeader + ", found " +
-            std::to_string(fields.size()));
-  Columns c;
-  for (int k = 0; k < kColumns; ++k) c[k] = parse_number(fields[k], k, at);
+// The id column: a whole number >= 0.
+std::int64_t parse_id(std::string_view field, const Where& at) {
+  const std::string text(trim(field));
+  char* end = nullptr;
+  errno = 0;
+  const long long id = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || id < 0)
+    at.fail("column 1 (id): expected a whole number >= 0, found " + quoted(field));
+  return id;
+}
+
+// with_id: the file has the id column first.
+ParticleRow parse_row(std::string_view line, bool with_id, const Where& at) {
+  std::vector<std::string_view> fields = split(line, ',');
+  const std::size_t expected = kColumns + (with_id ? 1 : 0);
+  if (fields.size() != expected)
+    at.fail("expected " + std::to_string(expected) + " columns " +
+            (with_id ? kParticleCsvHeader : kParticleCsvHeaderWithoutId) + ", found " + std::to_string(fields.size()));
   ParticleRow row;
+  if (with_id) {
+    row.id = parse_id(fields[0], at);
+    fields.erase(fields.begin());
+  }
+  const int shift = with_id ? 1 : 0;  // column numbers in messages count the id column
+  Columns c;
+  for (int k = 0; k < kColumns; ++k) {
+    const std::string text(trim(fields[k]));
+    char* end = nullptr;
+    c[k] = std::strtod(text.c_str(), &end);
+    const std::string label = "column " + std::to_string(k + 1 + shift) + " (" + kColumnNames[k] + ")";
+    if (text.empty() || end != text.c_str() + text.size()) at.fail(label + ": expected a number, found " + quoted(fields[k]));
+    if (!std::isfinite(c[k])) at.fail(label + ": expected a finite number, found " + quoted(fields[k]));
+  }
   row.x = {c[0], c[1], c[2]};
   row.R = c[3];
-  if (!(row.R > 0)) at.fail(column_label(3) + ": expected a radius > 0, found " + quoted(trim(fields[3])));
+  if (!(row.R > 0))
+    at.fail("column " + std::to_string(4 + shift) + " (R): expected a radius > 0, found " + quoted(trim(fields[3])));
   row.v = {c[4], c[5], c[6]};
-  row.q = unit_quaternion({c[7], c[8], c[9], c[10]}, at);
+  row.q = unit_quaternion({c[7], c[8], c[9], c[10]}, shift, at);
   row.w = {c[11], c[12], c[13]};
   return row;
 }
 
-void check_header(LineReader& lines, const std::string& path) {
-  const std::string expected = std::string("expected the header line ") + kParticleCsvHeader;
+// True when the header names the id column.
+bool check_header(LineReader& lines, const std::string& path) {
+  const std::string expected = std::string("expected the header line ") + kParticleCsvHeader + " (or " +
+                               kParticleCsvHeaderWithoutId + ")";
   std::string_view line;
   if (!lines.next(line)) Where{path, 1}.fail(expected + ", found an empty file");
   if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte order mark
-  if (line != kParticleCsvHeader) Where{path, 1}.fail(expected + ", found " + quoted(line));
+  if (line == kParticleCsvHeader) return true;
+  if (line == kParticleCsvHeaderWithoutId) return false;
+  Where{path, 1}.fail(expected + ", found " + quoted(line));
 }
 
 std::string read_text(const std::string& path) {
@@ -151,17 +173,19 @@ Columns columns(const ParticleRow& r) {
 ParticleTable read_particles_csv(const std::string& path) {
   const std::string text = read_text(path);
   LineReader lines(text);
-  check_header(lines, path);
+  const bool with_id = check_header(lines, path);
   ParticleTable rows;
   for (std::string_view line; lines.next(line);)
-    if (!trim(line).empty()) rows.push_back(parse_row(line, Where{path, lines.number()}));
+    if (!trim(line).empty()) rows.push_back(parse_row(line, with_id, Where{path, lines.number()}));
   return rows;
 }
 
 void write_particles_csv(const std::string& path, const ParticleTable& rows) {
   write_file_atomically(path, [&](std::FILE* f) {
     put(f, "%s\n", kParticleCsvHeader);
-    for (const ParticleRow& row : rows) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const ParticleRow& row = rows[r];
+      put(f, "%lld,", static_cast<long long>(row.id >= 0 ? row.id : std::int64_t(r)));
       const Columns c = columns(row);
       for (int k = 0; k < kColumns; ++k) put(f, "%.17g%c", c[k], k + 1 < kColumns ? ',' : '\n');
     }

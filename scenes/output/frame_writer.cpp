@@ -2,23 +2,15 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <regex>
 
 #include "scenes/files/atomic_file.hpp"
 #include "scenes/files/input_error.hpp"
+#include "scenes/output/contacts_file.hpp"
 #include "scenes/output/vtk_writer.hpp"
 
 namespace tinydem {
 
-FrameWriter::FrameWriter(std::string dir, bool vtk, bool resume) : dir_(std::move(dir)), vtk_(vtk) {
-  if (resume) return;
-  static const std::regex ours(R"((particles\d{6}\.(csv|vtp)|frame\d{6}\.png|particles\.pvd|energy\.csv))");
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec))
-    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), ours))
-      std::filesystem::remove(entry.path(), ec);
-}
+FrameWriter::FrameWriter(std::string dir, bool vtk) : dir_(std::move(dir)), vtk_(vtk) {}
 
 void FrameWriter::resume(int frame) {
   const std::string path = dir_ + "/energy.csv";
@@ -57,6 +49,11 @@ void FrameWriter::write(int frame, const Simulation& sim) {
     write_particles_vtp(dir_ + "/" + vtp, rows);
     vtk_frames_.emplace_back(w.time(), vtp);
     write_pvd(dir_ + "/particles.pvd", vtk_frames_);
+  }
+  if (sim.scene().output_contacts) {  // [output] contacts = true
+    const std::vector<ContactReport> contacts = w.contacts();
+    write_contacts_csv(dir_ + "/" + frame_name("contacts", frame, "csv"), contacts);
+    if (vtk_) write_contacts_vtp(dir_ + "/" + frame_name("contacts", frame, "vtp"), contacts, rows);
   }
   const Energies e = w.energies();
   char line[512];

@@ -1,5 +1,6 @@
 // Frame sinks of a run: DIR/particles%06d.csv, DIR/energy.csv and, with
-// --vtk, DIR/particles%06d.vtp and DIR/particles.pvd. Every file is written
+// --vtk, DIR/particles%06d.vtp and DIR/particles.pvd; with [output]
+// contacts = true, DIR/contacts%06d.csv (and .vtp with --vtk). Every file is written
 // atomically, so an interrupted run leaves only complete frames.
 #pragma once
 #include <string>
@@ -12,9 +13,9 @@ namespace tinydem {
 
 class FrameWriter {
  public:
-  // Removes the frames an earlier run left in dir (only files of the names
-  // this writer and the renderer produce), so that two runs never mix.
-  FrameWriter(std::string dir, bool vtk, bool resume = false);
+  // Writes into dir as it is: the run clears an earlier run's files first
+  // (RunDirectory::clear_earlier_run, scenes/files/run_directory.hpp).
+  FrameWriter(std::string dir, bool vtk);
   // Continuing a run from frame: takes energy.csv's rows up to that frame
   // (and the .pvd list) as the earlier run wrote them.
   void resume(int frame);

@@ -19,14 +19,25 @@ std::array<int, 2> parse_size(const std::string& flag, const std::string& text);
 // What the keys may leave out, fixed for a whole run so that frames compare.
 struct PictureDefaults {
   Box frame;                      // what the scene occupies
+  // A camera.frame of the keys is cut down to `frame` (what is seen): a scene
+  // whose [quick] table shrinks the geometry is framed by its own bounds.
+  // Off for render.toml, whose frame is the resolved one.
+  bool clip_frame = false;
   Vec3 up{0, 0, 1};               // against gravity
+  // What is seen, as spheres (mesh vertices, particles, spawn box corners):
+  // how round it is across up gives the frame's camera.frame_cut.
+  std::vector<std::pair<Vec3, double>> content;
   double radius_lo = 0, radius_hi = 1;
   double speed_hi = 1;            // colours by speed span [0, speed_hi]
+  double force_scale = 1;         // N: a network line at full width; colours by force span [0, 2 force_scale]
+  render::OverlayLayout layout;   // what the overlay will show over the run
   std::string title;
 };
 
 // From the scene: mesh, particles and spawn boxes (within the domain); the
-// speed a particle reaches falling through the frame.
+// speed a particle reaches falling through the frame; ten weights of the
+// heaviest particle as the force scale; the run's frames, duration and
+// largest particle count for the overlay.
 PictureDefaults scene_defaults(const Scene& scene);
 // From frames of another tool: the particles of the given frames and the mesh.
 PictureDefaults data_defaults(const std::vector<const ParticleTable*>& frames, const Mesh& mesh, std::string title);

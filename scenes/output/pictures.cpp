@@ -1,6 +1,8 @@
 #include "scenes/output/pictures.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
 namespace tinydem {
 
@@ -34,9 +36,9 @@ std::vector<EventSpec> camera_events(const Scene& scene) {
 RunPictures::RunPictures(const std::string& dir, const Scene& scene, std::array<int, 2> size)
     : dir_(dir),
       renderer_(picture_settings({scene.camera, scene.render, camera_events(scene)}, scene_defaults(scene), size,
-                                 scene.file)) {
-  write_picture_keys(dir_ + "/render.toml", renderer_.settings());
-}
+                                 scene.file)) {}
+
+void RunPictures::start() { write_picture_keys(dir_ + "/render.toml", renderer_.settings()); }
 
 RunPictures::~RunPictures() = default;  // the worker writes what is queued
 
@@ -71,6 +73,18 @@ void RunPictures::write(int frame, const Simulation& sim) {
   f.mesh = &w.mesh();
   f.time = w.time();
   f.frame = frame;
+  // The force network, and colours by force: the particle-particle contacts
+  // (World::contacts gives ids; the renderer takes rows of the columns above).
+  std::vector<render::Contact> contacts;
+  const render::RenderSettings& s = renderer_.settings();
+  if (s.force_network || s.color_by == render::ColorBy::Force) {
+    std::unordered_map<std::uint32_t, std::uint32_t> row_of;
+    for (std::size_t i = 0; i < p.size(); ++i) row_of[p.id[i]] = static_cast<std::uint32_t>(i);
+    for (const ContactReport& c : w.contacts())
+      if (c.id_j >= 0)
+        contacts.push_back({row_of.at(c.id_i), row_of.at(static_cast<std::uint32_t>(c.id_j)), std::abs(c.normal_force)});
+    f.contacts = contacts;
+  }
   worker_.submit(dir_ + "/" + numbered_name("frame", frame, "png"), renderer_.render(f));
 }
 

@@ -37,9 +37,11 @@ struct ParticleColumns {
 // on the PNG worker thread while the simulation goes on.
 class RunPictures {
  public:
-  // Writes dir/render.toml; size (nonzero) overrides render.size.
+  // The settings of the scene's [camera] and [render] keys (InputError when
+  // they are bad); size (nonzero) overrides render.size. Writes nothing.
   RunPictures(const std::string& dir, const Scene& scene, std::array<int, 2> size);
   ~RunPictures();
+  void start();  // writes dir/render.toml, before the first picture
   void write(int frame, const Simulation& sim);
   void finish();  // waits for the last pictures; rethrows a write error
   // After a restart: the mesh of the restored frame counts as written, as it

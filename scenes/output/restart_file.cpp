@@ -12,7 +12,7 @@ namespace tinydem {
 
 namespace {
 
-constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '3'};
+constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '4'};
 
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -187,12 +187,18 @@ std::uint64_t scene_fingerprint(const std::string& scene_file, const std::vector
   return h;
 }
 
-std::string encode_restart(const Simulation& sim, int frame, std::uint64_t fingerprint) {
+std::string encode_restart(const Simulation& sim, int frame, std::uint64_t fingerprint, const RestartRun& run) {
   const WorldState s = sim.world().state();
   Writer w;
   w.bytes.append(kMagic, sizeof kMagic);
   w.put(fingerprint);
   w.put(std::int32_t(frame));
+  w.put(std::uint8_t(run.pictures));
+  w.put(std::int32_t(run.size[0]));
+  w.put(std::int32_t(run.size[1]));
+  w.put(std::uint8_t(run.vtk));
+  w.put(std::uint64_t(run.files.size()));
+  for (const std::string& f : run.files) w.put(f);
   put_particles(w, s.particles);
   w.put(s.pairs);
   w.put(s.mesh_pairs);
@@ -224,6 +230,48 @@ void write_restart(const std::string& path, const std::string& bytes) {
   });
 }
 
+namespace {
+
+// The magic and the checksum; InputError naming the file otherwise.
+void check_whole(const Reader& r) {
+  const std::string& bytes = r.bytes;
+  if (bytes.size() < sizeof kMagic + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    r.fail("is not a tinydem restart file of this version");
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
+  if (fnv1a(14695981039346656037ull, bytes.data(), bytes.size() - 8) != sum) r.fail("is damaged (checksum)");
+}
+
+RestartRun get_run(Reader& r) {
+  RestartRun run;
+  std::uint8_t pictures = 0, vtk = 0;
+  std::int32_t w = 0, h = 0;
+  r.get(pictures);
+  r.get(w);
+  r.get(h);
+  r.get(vtk);
+  run.pictures = pictures != 0;
+  run.size = {w, h};
+  run.vtk = vtk != 0;
+  run.files.resize(r.count(8));
+  for (std::string& f : run.files) r.get(f);
+  return run;
+}
+
+}  // namespace
+
+std::optional<RestartRun> read_restart_run(const std::string& path) {
+  try {
+    const std::string bytes = read_file(path);
+    Reader r{path, bytes};
+    check_whole(r);
+    r.at = sizeof kMagic + 8 + 4;  // past the fingerprint and the frame
+    return get_run(r);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerprint) {
   std::string bytes;
   try {
@@ -232,11 +280,7 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
     throw InputError(e.what());
   }
   Reader r{path, bytes};
-  if (bytes.size() < sizeof kMagic + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    r.fail("is not a tinydem restart file of this version");
-  std::uint64_t sum = 0;
-  std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
-  if (fnv1a(14695981039346656037ull, bytes.data(), bytes.size() - 8) != sum) r.fail("is damaged (checksum)");
+  check_whole(r);
   r.at = sizeof kMagic;
   std::uint64_t print = 0;
   r.get(print);
@@ -244,6 +288,7 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
   std::int32_t frame = 0;
   r.get(frame);
   if (frame < 0 || frame > sim.scene().frames) r.fail("names a frame outside the run");
+  get_run(r);  // read_restart_run's
 
   WorldState s;
   get_particles(r, s.particles);

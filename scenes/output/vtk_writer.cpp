@@ -38,6 +38,9 @@ void write_points(std::FILE* f, const ParticleTable& rows) {
 void write_point_data(std::FILE* f, const ParticleTable& rows) {
   const std::size_t n = rows.size();
   put(f, "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
+  write_array(f, "Int64", "id", 1, n, [&](std::FILE* g, std::size_t i) {
+    put(g, " %lld", static_cast<long long>(rows[i].id >= 0 ? rows[i].id : std::int64_t(i)));
+  });
   write_array(f, "Float64", "radius", 1, n, [&](std::FILE* g, std::size_t i) { put_values(g, {rows[i].R}); });
   write_array(f, "Float64", "velocity", 3, n, [&](std::FILE* g, std::size_t i) {
     put_values(g, {rows[i].v.x, rows[i].v.y, rows[i].v.z});

@@ -12,11 +12,15 @@
 
 namespace tinydem {
 
+std::unique_ptr<Probe> make_packing_probe(const MeasureSpec& spec);  // measure_packing.cpp
+
 std::unique_ptr<Probe> make_probe(const MeasureSpec& spec) {
   switch (spec.type) {
     case MeasureType::Flow: return make_flow_probe(spec);
     case MeasureType::Repose: return make_repose_probe(spec);
     case MeasureType::Rolling: return make_rolling_probe(spec);
+    case MeasureType::Series: return make_series_probe(spec);
+    case MeasureType::Packing: return make_packing_probe(spec);
   }
   return nullptr;
 }
@@ -54,7 +58,8 @@ void Measurements::resume(std::int64_t step) {
       if (row[0] > double(step)) break;
       e.rows.push_back(std::move(row));
     }
-    if (e.rows.empty() || e.rows.back()[0] != double(step))
+    // A measure samples every frame; a probe only at its interval.
+    if (e.spec.at_frames && (e.rows.empty() || e.rows.back()[0] != double(step)))
       throw InputError(path + ": has no rows of step " + std::to_string(step) + " (needed to resume)");
   }
 }
@@ -79,7 +84,7 @@ std::int64_t Measurements::next_sample(std::int64_t step) const {
 void Measurements::sample(const Simulation& sim, bool frame) {
   const std::int64_t step = sim.world().step_count();
   for (Entry& e : measures_) {
-    const bool due = frame || (e.interval > 0 && step % e.interval == 0);
+    const bool due = (frame && e.spec.at_frames) || (e.interval > 0 && step % e.interval == 0);
     if (due && (e.rows.empty() || e.rows.back()[0] != double(step)))
       for (std::vector<double>& values : e.probe->sample(sim)) {
         values.insert(values.begin(), {double(step), sim.world().time()});

@@ -20,7 +20,8 @@ struct SummaryRow {
   std::string unit;
 };
 
-// One kind of measure (measure_flow.cpp, measure_repose.cpp, measure_rolling.cpp).
+// One kind of measure (measure_flow.cpp, measure_repose.cpp, measure_rolling.cpp,
+// measure_series.cpp for [[probe]]).
 class Probe {
  public:
   virtual ~Probe() = default;
@@ -37,6 +38,7 @@ std::unique_ptr<Probe> make_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_flow_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_repose_probe(const MeasureSpec& spec);
 std::unique_ptr<Probe> make_rolling_probe(const MeasureSpec& spec);
+std::unique_ptr<Probe> make_series_probe(const MeasureSpec& spec);  // [[probe]]
 
 class Measurements {
  public:

@@ -124,11 +124,33 @@ void check_frames(const Scene& s, const StepEstimates& e) {
   }
 }
 
+// Measures and probes sample at whole steps: an interval shorter than one
+// step cannot be kept.
+void check_intervals(const Scene& s, double dt) {
+  for (const MeasureSpec& m : s.measures)
+    if (m.interval > 0 && m.interval < dt * (1 - 1e-9)) {
+      std::ostringstream os;
+      os << s.file << ": " << (m.type == MeasureType::Series ? "probe '" : "measure '") << m.name
+         << "'.interval: " << m.interval << " s is shorter than the time step (" << dt
+         << " s); expected interval >= " << dt << " s";
+      throw InputError(os.str());
+    }
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene) : scene_(scene) {
   estimates_ = estimate_steps(scene_);
   check_frames(scene_, estimates_);
+  // Frames at the times the scene asks for: a whole number of steps per
+  // frame interval, the step at or below the one asked for (or the reference
+  // step), so that frame k is written at k duration / frames to round-off.
+  if (estimates_.dt > 0 && scene_.frames > 0) {
+    const double interval = scene_.duration / scene_.frames;
+    steps_per_frame_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / estimates_.dt - 1e-9)));
+    estimates_.dt = interval / double(steps_per_frame_);
+  }
+  check_intervals(scene_, estimates_.dt);
   WorldConfig c;
   c.material = scene_.material;
   c.wall = scene_.wall;
@@ -143,7 +165,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   for (const ParticleRow& p : scene_.particles) world_->add_particle(p.x, p.R, p.v, p.w, p.q);
   for (const SpawnSpec& sp : scene_.spawns) spawners_.emplace_back(sp);
   initially_active_.assign(spawners_.size(), true);
-  total_steps_ = estimates_.dt > 0 ? std::max<std::int64_t>(1, std::llround(scene_.duration / estimates_.dt)) : 0;
+  total_steps_ = steps_per_frame_ * scene_.frames;
   if (estimates_.dt > 0) build_schedule();
   for (std::size_t k = 0; k < spawners_.size(); ++k) spawners_[k].set_active(initially_active_[k]);
   fire_due_events();
@@ -151,7 +173,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
 }
 
 std::int64_t Simulation::frame_step(int k) const {
-  return static_cast<std::int64_t>((static_cast<__int128>(total_steps_) * k) / scene_.frames);
+  return steps_per_frame_ * k;
 }
 
 std::int64_t Simulation::event_step(double t) const {
@@ -243,7 +265,7 @@ ParticleTable Simulation::table() const {
   ParticleTable rows(p.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t i = order[k];
-    rows[k] = {p.x[i], p.R[i], p.v[i], p.q[i], p.w[i]};
+    rows[k] = {p.id[i], p.x[i], p.R[i], p.v[i], p.q[i], p.w[i]};
   }
   return rows;
 }

@@ -60,7 +60,8 @@ class Simulation {
   const StepEstimates& estimates() const { return estimates_; }
 
   std::int64_t total_steps() const { return total_steps_; }
-  // The step after which frame k (0..frames) is written.
+  // The step after which frame k (0..frames) is written: k steps_per_frame,
+  // at the time k duration / frames (to round-off).
   std::int64_t frame_step(int k) const;
   // Steps (with spawning and events) until the world has made `step` steps.
   // Events due at a step fire before it, and those due at `step` itself fire
@@ -89,6 +90,7 @@ class Simulation {
 
   StepEstimates estimates_;
   std::int64_t total_steps_ = 0;
+  std::int64_t steps_per_frame_ = 0;  // the step divides the frame interval
   std::vector<ScheduledEvent> schedule_;
   std::size_t next_event_ = 0;
   std::vector<bool> initially_active_;  // per spawner, before its events

@@ -8,13 +8,13 @@ namespace tinydem::scene_toml {
 
 namespace {
 
-const std::vector<std::string> kTypes = {"flow", "repose", "rolling"};
+const std::vector<std::string> kTypes = {"flow", "repose", "rolling", "packing"};
+const MeasureType kTypeValues[] = {MeasureType::Flow, MeasureType::Repose, MeasureType::Rolling, MeasureType::Packing};
 
 MeasureSpec read_measure(const Reader& r, const Section& s, const Scene& scene) {
   MeasureSpec m;
   const toml::node* type = r.find(s, "type", true);
-  m.type = static_cast<MeasureType>(std::find(kTypes.begin(), kTypes.end(), choice(r, s, "type", kTypes, "")) -
-                                    kTypes.begin());
+  m.type = kTypeValues[std::find(kTypes.begin(), kTypes.end(), choice(r, s, "type", kTypes, "")) - kTypes.begin()];
   const toml::node* name = r.find(s, "name", false);
   m.name = name ? r.string(*name, s.name + ".name") : r.string(*type, s.name + ".type");
   const bool plain = !m.name.empty() && std::all_of(m.name.begin(), m.name.end(), [](unsigned char c) {
@@ -43,6 +43,11 @@ MeasureSpec read_measure(const Reader& r, const Section& s, const Scene& scene) 
       m.finish = r.number(s, "finish", kAnyNumber);
       m.min_speed = r.number(s, "min_speed", kPositive, m.min_speed);
       break;
+    case MeasureType::Packing:
+      r.check_keys(s, {"type", "name", "region", "interval"});
+      m.region = r.box(s, "region");
+      break;
+    case MeasureType::Series: break;  // [[probe]], read by probes.cpp
   }
   m.interval = r.number(s, "interval", kNonNegative, 0.0);
   return m;

@@ -34,8 +34,8 @@ using namespace scene_toml;
 
 // --- overrides ---
 
-const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render", "quick"};
-const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure"};
+const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render", "quick", "output"};
+const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure", "probe"};
 
 // "section.key=value" or "array[k].key=value": value is TOML; the new node
 // keeps "<origin> <text>" as its source path (origin "--set" or "quick.set"),
@@ -123,8 +123,8 @@ void check_sections(const Reader& r, const toml::table& root) {
       if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
     } else if (!is_one_of(key, kArraySections)) {
       r.fail(&v, key,
-             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [quick], "
-             "[[particle]], [[spawn]], [[mesh]], [[event]], [[measure]]");
+             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [output], [quick], "
+             "[[particle]], [[spawn]], [[mesh]], [[event]], [[measure]], [[probe]]");
     }
   }
 }
@@ -455,7 +455,8 @@ void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
 
 RenderKeys read_render(const Reader& r, const Section& s) {
   r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity",
-                   "mesh_glass"});
+                   "mesh_glass", "background", "force_network", "force_scale", "value_name", "frame_interval",
+                   "max_time", "max_frame", "max_count"});
   RenderKeys k;
   if (const toml::node* n = r.find(s, "size", false)) {
     const toml::array* a = n->as_array();
@@ -469,7 +470,7 @@ RenderKeys read_render(const Reader& r, const Section& s) {
     }
     k.size = size;
   }
-  k.color_by = choice(r, s, "color_by", {"id", "radius", "speed", "none"}, k.color_by);
+  k.color_by = choice(r, s, "color_by", {"id", "radius", "speed", "none", "force", "species", "value"}, k.color_by);
   if (const toml::node* n = r.find(s, "range", false)) {
     const auto lh = r.numbers<2>(*n, "render.range");
     if (!(lh[0] < lh[1])) r.fail(n, "render.range", "expected [lo, hi] with lo < hi");
@@ -482,6 +483,21 @@ RenderKeys read_render(const Reader& r, const Section& s) {
   if (const toml::node* n = r.find(s, "title", false)) k.title = r.string(*n, "render.title");
   k.mesh_opacity = r.number(s, "mesh_opacity", Range{0, 1, false, false, "in [0, 1]"}, k.mesh_opacity);
   k.mesh_glass = boolean(r, s, "mesh_glass", k.mesh_glass);
+  if (const toml::node* n = r.find(s, "background", false)) {
+    const Vec3 c = r.vec3(s, "background");
+    for (int i = 0; i < 3; ++i)
+      if (!(c[i] >= 0 && c[i] <= 1)) r.fail(n, "render.background", "expected [r, g, b], each in [0, 1]");
+    k.background = c;
+  }
+  k.force_network = boolean(r, s, "force_network", k.force_network);
+  if (r.find(s, "force_scale", false))
+    k.force_scale = r.number(s, "force_scale", Range{0, 1e300, true, false, "a force > 0, N"}, 1.0);
+  if (const toml::node* n = r.find(s, "value_name", false)) k.value_name = r.string(*n, "render.value_name");
+  if (r.find(s, "frame_interval", false))
+    k.frame_interval = r.number(s, "frame_interval", Range{0, 1e300, false, false, ">= 0, s"}, 0.0);
+  if (r.find(s, "max_time", false)) k.max_time = r.number(s, "max_time", Range{0, 1e300, false, false, ">= 0, s"}, 0.0);
+  if (r.find(s, "max_frame", false)) k.max_frame = r.integer(s, "max_frame", 0, 0);
+  if (r.find(s, "max_count", false)) k.max_count = r.integer(s, "max_count", 0, 0);
   return k;
 }
 
@@ -489,7 +505,7 @@ RenderKeys read_render(const Reader& r, const Section& s) {
 
 namespace scene_toml {
 CameraKeys read_camera(const Reader& r, const Section& s) {
-  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame"});
+  r.check_keys(s, {"position", "target", "up", "fov", "orbit", "frame", "frame_cut"});
   CameraKeys c;
   if (r.find(s, "position", false)) c.position = r.vec3(s, "position");
   if (r.find(s, "target", false)) c.target = r.vec3(s, "target");
@@ -500,6 +516,7 @@ CameraKeys read_camera(const Reader& r, const Section& s) {
   c.fov = r.number(s, "fov", Range{0, 180, true, true, "in (0, 180) degrees"}, 35.0);
   c.orbit = r.number(s, "orbit", kAnyNumber, 0.0);
   if (r.find(s, "frame", false)) c.frame = r.box(s, "frame");
+  if (r.find(s, "frame_cut", false)) c.frame_cut = r.number(s, "frame_cut", Range{1, 2, false, false, "in [1, 2]"}, 2.0);
   if (c.position && c.target) {
     const toml::node* n = r.find(s, "position", false);
     if (*c.position == *c.target) r.fail(n, s.name + ".position", "must differ from camera.target");
@@ -557,8 +574,16 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   for (const Section& s : entries(r, root, "mesh")) read_mesh_entry(r, s, scene);
   if (auto s = table_section(r, root, "camera", false)) scene.camera = read_camera(r, *s);
   if (auto s = table_section(r, root, "render", false)) scene.render = read_render(r, *s);
+  if (auto s = table_section(r, root, "output", false)) {
+    r.check_keys(*s, {"contacts"});
+    if (const toml::node* n = r.find(*s, "contacts", false)) {
+      if (!n->is_boolean()) r.fail(n, "output.contacts", "expected true or false");
+      scene.output_contacts = n->value_or(false);
+    }
+  }
   read_events(r, root, scene);
   read_measures(r, root, scene);
+  read_probes(r, root, scene);
   validate_scene(r, root, scene, particle_entries);
 
   if (!scene.mesh.elements.empty()) scene.effects |= kMesh;

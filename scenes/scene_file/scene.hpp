@@ -30,18 +30,26 @@ struct CameraKeys {
   double fov = 35;                // vertical field of view, degrees
   double orbit = 0;               // degrees per simulated second about up through the target
   std::optional<Box> frame;       // omitted: what the scene occupies (mesh, particles, spawn boxes)
+  std::optional<double> frame_cut;  // in [1, 2]: the frame's octagonal cross-section; omitted: from the scene
 };
 
 // [render], optional, every key optional (docs/rendering.md).
 struct RenderKeys {
   std::optional<std::array<int, 2>> size;       // pixels; --size overrides
-  std::string color_by = "id";                  // id | radius | speed | none
-  std::optional<std::array<double, 2>> range;   // of radius (m) or speed (m/s); omitted: from the scene
+  std::string color_by = "id";                  // id | radius | speed | none | force | species | value
+  std::optional<std::array<double, 2>> range;   // of radius (m), speed (m/s), force (N) or value; omitted: from the scene
   std::string pattern = "checker";              // checker | beachball | plain
   bool overlay = true, antialias = true, shadows = true;
   std::optional<std::string> title;             // omitted: the scene name
   double mesh_opacity = 0.3;
   bool mesh_glass = false;                      // every face translucent, not only the near ones
+  std::optional<Vec3> background;               // RGB in [0, 1]; omitted: the renderer's slate blue
+  bool force_network = false;                   // contacts as lines between centres, width by |F_n|
+  std::optional<double> force_scale;            // N drawn at full width; omitted: from the scene's weights
+  std::string value_name = "value";             // colour bar label of color_by = "value"
+  // The overlay's fixed layout (render::OverlayLayout); omitted: from the run.
+  std::optional<double> frame_interval, max_time;
+  std::optional<long long> max_frame, max_count;
 };
 
 // [[event]]: something that happens at a time of the run, between steps.
@@ -61,7 +69,7 @@ struct EventSpec {
 
 // [[measure]]: a quantity sampled at every frame into DIR/<name>.csv, with its
 // summary in DIR/summary.csv (scenes/measure*.cpp, docs/scene-format.md).
-enum class MeasureType { Flow, Repose, Rolling };
+enum class MeasureType { Flow, Repose, Rolling, Series, Packing };
 
 struct MeasureSpec {
   std::string name;
@@ -70,9 +78,15 @@ struct MeasureSpec {
   double interval = 0;       // s between samples; 0 = at the frames only
   Vec3 axis;                 // repose: the heap's vertical axis passes through (axis.x, axis.y)
   double base = 0;           // repose: z of the surface the heap stands on
-  std::optional<Box> region; // rolling: only samples inside it count for the spin ratio
+  std::optional<Box> region; // rolling: only samples inside it count for the spin ratio; packing: the box measured
   double finish = 0;         // rolling: a marble has arrived when its centre is lower than this z
   double min_speed = 0.05;   // rolling: slower samples do not count for the spin ratio, m/s
+  // series ([[probe]]): time series of chosen quantities at their own
+  // interval, not at the frames.
+  std::vector<std::uint32_t> ids;        // the particles; empty: sums over all of them
+  std::vector<std::string> quantities;   // column names (docs/scene-format.md, "Probes")
+  std::string group;                     // the mesh group of the wall_* quantities
+  bool at_frames = true;                 // sampled at every frame too (measures); probes: interval only
 };
 
 // The largest side --size and render.size accept, and the smallest.
@@ -104,6 +118,7 @@ struct Scene {
   std::vector<MeasureSpec> measures; // [[measure]]
   bool quick = false;                // read with the scene's [quick] overrides (tinydem run --quick)
 
+  bool output_contacts = false;  // [output] contacts: DIR/contacts%06d.csv (and .vtp with --vtk) per frame
   CameraKeys camera;        // [camera]
   RenderKeys render;        // [render]
 

@@ -1,5 +1,5 @@
 // Readers of scene-file sections that live in their own files
-// (scenes/scene_file/events.cpp, scenes/scene_file/measures.cpp, scenes/scene_file/validate.cpp);
+// (scenes/scene_file/events.cpp, measures.cpp, probes.cpp, validate.cpp);
 // read_scene calls them.
 #pragma once
 #include "scenes/scene_file/scene.hpp"
@@ -14,6 +14,9 @@ void read_events(const Reader& r, const toml::table& root, Scene& scene);
 std::vector<EventSpec> read_camera_events(const Reader& r, const toml::table& root);
 // [[measure]] entries.
 void read_measures(const Reader& r, const toml::table& root, Scene& scene);
+// [[probe]] entries (scenes/scene_file/probes.cpp), as measures of type series;
+// after read_measures, so that names are unique across both.
+void read_probes(const Reader& r, const toml::table& root, Scene& scene);
 // The scene as a whole, once every section is read and before the effects are
 // made canonical (scenes/scene_file/validate.cpp): particles inside the domain and
 // not deep inside each other, spawns that fit, a time step within a frame,

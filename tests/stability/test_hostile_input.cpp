@@ -111,7 +111,7 @@ TEST_CASE("hostile: a particle not inside the domain, or wider than it, is refus
 
 TEST_CASE("hostile: a particles_file row not inside the domain is refused, naming the row", "[hostile]") {
   TempDir tmp;
-  tmp.write("state.csv", std::string(kParticleCsvHeader) + "\n" + csv_row(0, 0, 0, 0.01) + csv_row(0, 0, -1.2, 0.01));
+  tmp.write("state.csv", std::string(kParticleCsvHeaderWithoutId) + "\n" + csv_row(0, 0, 0, 0.01) + csv_row(0, 0, -1.2, 0.01));
   const std::string scene =
       tmp.write("scene.toml", with(kBase, "dt = 1e-5\n", "dt = 1e-5\nparticles_file = \"state.csv\"\n"));
   check_message(input_error([&] { read_scene(scene); }),
@@ -222,7 +222,7 @@ TEST_CASE("hostile: particles deep inside each other at the start are refused, n
   const std::string inside = tmp.write("inside.toml", kBase + particle("[0.2, 0, 0]", 0.3) + particle("[0.3, 0.1, 0]", 0.0003));
   check_message(input_error([&] { read_scene(inside); }), {"particle[1].position", "overlaps particle[0]"});
   // Between an entry and a particles_file row, and between two rows.
-  tmp.write("state.csv", std::string(kParticleCsvHeader) + "\n" + csv_row(0.5, 0, 0, 0.01) + csv_row(0.5, 0, 0.001, 0.01));
+  tmp.write("state.csv", std::string(kParticleCsvHeaderWithoutId) + "\n" + csv_row(0.5, 0, 0, 0.01) + csv_row(0.5, 0, 0.001, 0.01));
   const std::string with_file = with(kBase, "dt = 1e-5\n", "dt = 1e-5\nparticles_file = \"state.csv\"\n");
   check_message(input_error([&] { read_scene(tmp.write("rows.toml", with_file)); }),
                 {"rows.toml:5:", "run.particles_file", "'state.csv' row 2", "overlaps 'state.csv' row 1"});
@@ -235,7 +235,7 @@ TEST_CASE("hostile: the overlap check of 100,000 particles takes well under a se
   // A lattice of spacing 2 mm with radii 0.6 to 1 mm (touching at most): no
   // overlap anywhere.
   std::ostringstream rows;
-  rows << kParticleCsvHeader << "\n";
+  rows << kParticleCsvHeaderWithoutId << "\n";
   std::size_t n = 0;
   for (int i = 0; i < 50; ++i)
     for (int j = 0; j < 50; ++j)
@@ -260,7 +260,7 @@ TEST_CASE("hostile: the overlap check of 100,000 particles takes well under a se
   const double bad_seconds = seconds_since(t0);
   // All 100,000 at one point: refused at the first pair.
   std::ostringstream pile;
-  pile << kParticleCsvHeader << "\n";
+  pile << kParticleCsvHeaderWithoutId << "\n";
   for (int i = 0; i < 100000; ++i) pile << csv_row(0, 0, 0, 0.001);
   tmp.write("lattice.csv", pile.str());
   t0 = std::chrono::steady_clock::now();
