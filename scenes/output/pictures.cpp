@@ -7,12 +7,16 @@
 namespace tinydem {
 
 ParticleColumns::ParticleColumns(const ParticleTable& rows) {
+  bool ids = !rows.empty();
   for (const ParticleRow& p : rows) {
     x.push_back(p.x);
     v.push_back(p.v);
     R.push_back(p.R);
     q.push_back(p.q);
+    ids = ids && p.id >= 0 && p.id <= 0xffffffffLL;
+    id.push_back(static_cast<std::uint32_t>(p.id));
   }
+  if (!ids) id.clear();  // frames of another tool: the row numbers
 }
 
 render::FrameInput ParticleColumns::input() const {
@@ -21,6 +25,7 @@ render::FrameInput ParticleColumns::input() const {
   f.R = R;
   f.q = q;
   f.v = v;
+  f.id = id;
   return f;
 }
 

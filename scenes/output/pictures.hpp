@@ -6,6 +6,7 @@
 //   DIR/frame%06d.png     the pictures
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -29,8 +30,9 @@ struct ParticleColumns {
   std::vector<Vec3> x, v;
   std::vector<double> R;
   std::vector<Quat> q;
+  std::vector<std::uint32_t> id;  // the frame's id column; empty without one (then the row numbers)
   explicit ParticleColumns(const ParticleTable& rows);
-  render::FrameInput input() const;  // ids are the row numbers
+  render::FrameInput input() const;
 };
 
 // The pictures of a run: rendered after each CSV frame, encoded and written

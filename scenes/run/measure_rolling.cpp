@@ -20,15 +20,15 @@ class RollingProbe : public Probe {
   std::vector<std::vector<double>> sample(const Simulation& sim) const override {
     const ParticleTable rows = sim.table();  // in id order
     std::vector<std::vector<double>> out;
-    for (std::size_t id = 0; id < rows.size(); ++id) {
-      const ParticleRow& p = rows[id];
+    for (const ParticleRow& p : rows) {
+      const double id = double(p.id);  // stable when particles have left
       const double v = norm(p.v), wR = norm(p.w) * p.R;
       const double ratio = v > 0 ? wR / v : std::numeric_limits<double>::quiet_NaN();
       const bool inside = !spec_.region || (p.x.x >= spec_.region->lo.x && p.x.x <= spec_.region->hi.x &&
                                             p.x.y >= spec_.region->lo.y && p.x.y <= spec_.region->hi.y &&
                                             p.x.z >= spec_.region->lo.z && p.x.z <= spec_.region->hi.z);
       const bool counted = inside && v >= spec_.min_speed;
-      out.push_back({double(id), p.x.x, p.x.y, p.x.z, v, wR, ratio, counted ? 1.0 : 0.0});
+      out.push_back({id, p.x.x, p.x.y, p.x.z, v, wR, ratio, counted ? 1.0 : 0.0});
     }
     return out;
   }
