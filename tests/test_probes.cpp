@@ -15,11 +15,14 @@
 #include "scenes/run/simulation.hpp"
 #include "scenes/scene_file/scene.hpp"
 #include "tests/child_process.hpp"
+#include "tests/csv_table.hpp"
 #include "tests/input_errors.hpp"
 
 using namespace tinydem;
 using tinydem_test::check_message;
 using tinydem_test::input_error;
+using tinydem_test::Csv;
+using tinydem_test::read_csv;
 using tinydem_test::TempDir;
 
 namespace {
@@ -41,26 +44,6 @@ const std::string kBase =
     "position = [0, 0, 0.5]\n"
     "radius = 0.005\n";
 
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
-
-Csv read_csv(const std::string& path) {
-  Csv c;
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::getline(in, line);
-  std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');) c.columns.push_back(f);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream r(line);
-    for (std::string f; std::getline(r, f, ',');) row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
 
 // Runs the scene in process into dir (measures and probes only).
 void run(const Scene& scene, const std::string& dir) {

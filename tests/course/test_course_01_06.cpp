@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/child_process.hpp"
+#include "tests/csv_table.hpp"
 
 namespace {
 
@@ -20,37 +21,8 @@ using tinydem_test::TempDir;
 
 const double kPi = 3.14159265358979323846;
 
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    REQUIRE(it != columns.end());
-    return static_cast<std::size_t>(it - columns.begin());
-  }
-  std::vector<double> column(const std::string& name) const {
-    const std::size_t c = col(name);
-    std::vector<double> out;
-    for (const auto& r : rows) out.push_back(r.at(c));
-    return out;
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  Csv c;
-  std::istringstream in(tinydem_test::slurp(path));
-  std::string line;
-  REQUIRE(std::getline(in, line));
-  std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');) c.columns.push_back(f);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream r(line);
-    for (std::string f; std::getline(r, f, ',');) row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using tinydem_test::Csv;
+using tinydem_test::read_csv;
 
 // summary.csv: measure,quantity,value,unit
 double summary_value(const std::string& path, const std::string& measure, const std::string& quantity) {
