@@ -130,7 +130,9 @@ TEST_CASE("render framing: the first frames of the built-in scenes fill the pict
   }
 }
 
-TEST_CASE("render framing: the last frames of quick runs fill the picture", "[render][framing]") {
+// Named "scene ..." like the other whole-scene runs: scripts/test.sh runs
+// them in the Release build only (minutes each under the sanitizers).
+TEST_CASE("scene quick runs: their last frames fill the picture", "[render][framing]") {
   TempDir tmp;
   for (const std::string& name : builtin_scenes()) {
     const fs::path out = tmp.dir / name;
