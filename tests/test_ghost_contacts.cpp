@@ -95,10 +95,13 @@ TEST_CASE("rolling across seams and vertices: the same force and velocity as on 
     for (int k = 0; k < 100000; ++k) {  // 0.2 s: slides, then rolls, across several triangles
       tri.step();
       flat.step();
-      // The force every 5th step (forces() copies the world): a ghost
-      // contact at a seam or vertex would last while the contact patch
-      // overlaps it, far more than 5 steps of 0.6 microns.
-      if (k % 5 == 0) worst_force = std::max(worst_force, std::abs(tri.forces().f[0].z - mg) / mg);
+      // The normal force at every step: the sum of the sphere's contacts
+      // (World::contacts, the force the next step applies, as forces()
+      // gives it without copying the world). A ghost contact at a seam or
+      // vertex would show as a second contact pushing up.
+      double fz = 0;
+      for (const ContactReport& c : tri.contacts()) fz += c.force.z;
+      worst_force = std::max(worst_force, std::abs(fz - mg) / mg);
       worst_velocity = std::max(worst_velocity, norm(tri.particles().v[0] - flat.particles().v[0]) / norm(v0));
     }
     INFO("path y = " << y << ": largest normal force error " << worst_force << ", velocity difference "
