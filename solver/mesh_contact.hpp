@@ -11,6 +11,14 @@
 // one point (a vertex seen from each face around it) are kept once. Edge and
 // vertex contacts on a ridge, in a corner or on a rail stay: there every
 // element through the point has that point as its own closest.
+//
+// The springs of a touch belong to the surface, not to the element that
+// happens to hold it: a ghost beside the touch that covers it (an element
+// the touch can pass on to, flat or falling away from its tangent plane)
+// carries a copy of that touch's springs, written after the law. When the
+// sphere crosses onto it, the element that takes the touch over already
+// holds the springs, so the step and the energy between steps are those of
+// one face.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -102,13 +110,35 @@ inline int covering_touch(const MeshTouch* t, int a) {
   return a;
 }
 
+// Whether ghost element e can take over the touch t that covers it: no part
+// of e rises above t's tangent plane (by more than tol). Then e can never be
+// a contact of its own beside t, only t's successor (a seam on a flat
+// floor, a ridge); an element that rises (a crease, a corner) may become a
+// second contact, which starts with empty springs.
+inline bool can_take_over(const Element& e, const MeshTouch& t, double tol) {
+  bool below = true;
+  for (int v = 0; v < vertex_count(e.shape); ++v) below &= dot(e.v[v] - t.c, t.g.n) <= tol;
+  return below;
+}
+
+// Spring history of mesh pair `from` copied into mesh pair `to`.
+template <class EffectSet>
+inline void copy_springs(PairList& mesh_pairs, std::uint32_t from, std::uint32_t to) {
+  if constexpr (EffectSet::sliding) mesh_pairs.u_s[to] = mesh_pairs.u_s[from];
+  if constexpr (EffectSet::rolling) mesh_pairs.u_r[to] = mesh_pairs.u_r[from];
+  if constexpr (EffectSet::twisting) mesh_pairs.u_t[to] = mesh_pairs.u_t[from];
+}
+
 // Particle i against the mesh: every candidate's geometry first, ghost
 // touches dropped (their springs passed on to the touch that covers them
-// when that one is new), then law(touch) on each kept touch, in order.
+// when that one's are empty), then law(touch) on each kept touch, in order,
+// then copy(ghost, keep) for each ghost that can take over the touch
+// covering it: the caller copies keep's springs, as the law left them, into
+// ghost's (copy_springs). The other ghosts' springs are erased.
 // face_n: each element's unit face normal (zero for points and segments).
-template <class EffectSet, class Law>
-inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& mesh,
-                                const std::vector<Vec3>& face_n, PairList& mesh_pairs, Law&& law) {
+template <class EffectSet, class Law, class Copy>
+inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& mesh, const std::vector<Vec3>& face_n,
+                                PairList& mesh_pairs, Law&& law, Copy&& copy) {
   constexpr int kMaxTouches = 32;
   union Storage {  // left uninitialised: the touches are filled as found
     MeshTouch t;
@@ -135,21 +165,46 @@ inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& m
     t.covered_by = -1;
     ++n;
   }
-  if (n > 1) resolve_ghost_touches(touch, n, mesh, 1e-9 * R_i);
+  if (n == 0) return;
+  const double tol = 1e-9 * R_i;
+  if (n > 1) resolve_ghost_touches(touch, n, mesh, tol);
+  constexpr bool kSprings = EffectSet::sliding || EffectSet::rolling || EffectSet::twisting;
+  int carry[kMaxTouches];  // per ghost: the touch whose springs it copies, or -1
+  bool copies = false;
   for (int a = 0; a < n; ++a) {
+    carry[a] = -1;
     const MeshTouch& t = touch[a];
     if (t.covered_by < 0) continue;
-    const std::uint32_t keep = touch[covering_touch(touch, a)].k;
+    const int c = covering_touch(touch, a);
+    const std::uint32_t keep = touch[c].k;
     if constexpr (EffectSet::sliding)
       if (norm2(mesh_pairs.u_s[keep]) == 0) mesh_pairs.u_s[keep] = mesh_pairs.u_s[t.k];
     if constexpr (EffectSet::rolling)
       if (norm2(mesh_pairs.u_r[keep]) == 0) mesh_pairs.u_r[keep] = mesh_pairs.u_r[t.k];
     if constexpr (EffectSet::twisting)
       if (mesh_pairs.u_t[keep] == 0) mesh_pairs.u_t[keep] = mesh_pairs.u_t[t.k];
-    mesh_pairs.erase_history(t.k);
+    if (kSprings && can_take_over(mesh.elements[t.e], touch[c], tol)) {
+      carry[a] = c;
+      copies = true;
+    } else {
+      mesh_pairs.erase_history(t.k);
+    }
   }
   for (int a = 0; a < n; ++a)
     if (touch[a].covered_by < 0) law(touch[a]);
+  if (copies)
+    for (int a = 0; a < n; ++a)
+      if (carry[a] >= 0) copy(touch[a].k, touch[carry[a]].k);
+}
+
+// The same where law advances the springs in mesh_pairs itself: the ghosts
+// get their copies straight after.
+template <class EffectSet, class Law>
+inline void for_each_mesh_touch(std::size_t i, const Particles& p, const Mesh& mesh, const std::vector<Vec3>& face_n,
+                                PairList& mesh_pairs, Law&& law) {
+  for_each_mesh_touch<EffectSet>(i, p, mesh, face_n, mesh_pairs, law, [&](std::uint32_t ghost, std::uint32_t keep) {
+    copy_springs<EffectSet>(mesh_pairs, keep, ghost);
+  });
 }
 
 }  // namespace tinydem

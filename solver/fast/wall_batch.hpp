@@ -3,9 +3,13 @@
 // gathers the kept ones into plain arrays, wall_forces runs the contact law
 // over them in a loop the compiler vectorises, and the results are added in
 // the order the touches were found. Each lane calls contact_force, so every
-// touch gets bit for bit the force of the plain loop.
+// touch gets bit for bit the force of the plain loop. The ghosts that carry
+// a copy of a kept touch's springs (for_each_mesh_touch) get it when the
+// batch writes its springs back.
 #pragma once
 #include <cstdint>
+
+#include "solver/mesh_contact.hpp"
 
 #include "solver/contact.hpp"
 #include "solver/fast/contact_batch.hpp"
@@ -25,6 +29,22 @@ struct WallBatch {
   double u_t[kBatch];
   // out: what particle i receives
   Lanes3<kBatch> F, T_i;
+  // ghosts that copy a lane's springs once the law has run: lane, ghost's entry
+  static constexpr int kCopies = 2 * kBatch;
+  int copies = 0;
+  std::uint32_t copy_lane[kCopies], copy_to[kCopies];
+
+  // Ghost entry `ghost` is to copy the springs of entry `keep` after the law:
+  // queued when keep is a lane of the batch; false when its law has already
+  // run and written keep back (then copy now).
+  bool queue_copy(std::uint32_t keep, std::uint32_t ghost) {
+    for (int l = count - 1; l >= 0; --l)
+      if (k[l] == keep) {
+        copy_lane[copies] = std::uint32_t(l), copy_to[copies] = ghost, ++copies;
+        return true;
+      }
+    return false;
+  }
 
   void set_geometry(int l, const ContactGeometry& g) {
     n.set(l, g.n);
@@ -53,6 +73,14 @@ template <class EffectSet>
     for (int l = 0; l < count; ++l)
       if (slip[l]) law_lane<EffectSet, false>(b, l, b.geometry(l), law, dt);
   }
+}
+
+// After the lanes' springs are written back to mesh_pairs: the queued ghosts
+// copy them.
+template <class EffectSet>
+inline void write_ghost_copies(WallBatch& b, PairList& mesh_pairs) {
+  for (int c = 0; c < b.copies; ++c) copy_springs<EffectSet>(mesh_pairs, b.k[b.copy_lane[c]], b.copy_to[c]);
+  b.copies = 0;
 }
 
 }  // namespace tinydem
