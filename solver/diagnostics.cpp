@@ -9,6 +9,18 @@
 
 namespace tinydem {
 
+// Pair k of row i (partner j) as the force loops see it: x_i - x_j, taken
+// to j's image along the periodic axes. False when they do not touch.
+bool World::pair_geometry(std::size_t i, std::uint32_t k, std::uint32_t j, ContactGeometry& g) const {
+  const Particles& p = particles_;
+  Vec3 d = p.x[i] - p.x[j];
+  if (!pairs_.image.empty()) d += images_.shift[pairs_.image[k]];
+  const double reach = p.R[i] + p.R[j], dist2 = norm2(d);
+  if (dist2 >= reach * reach) return false;
+  g = contact_geometry<Partner::Sphere>(d, dist2, p.R[i], p.R[j], p.inv_m[i], p.inv_m[j], Vec3{0, 0, 1});
+  return true;
+}
+
 Energies World::energies() const {
   Energies e;
   const std::size_t n = particles_.size();
@@ -20,12 +32,11 @@ Energies World::energies() const {
     e.potential -= m * dot(config_.gravity, particles_.x[i]);
   }
   auto spring = [](const auto& u, std::size_t k) { return u.empty() ? decltype(u[0]){} : u[k]; };
-  const Vec3 up{0, 0, 1};
   for (std::size_t i = 0; i < pairs_.rows() && i < n; ++i) {
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const std::uint32_t j = pairs_.other[k];
       ContactGeometry g;
-      if (!contact_geometry(particles_.x[i], particles_.R[i], particles_.x[j], particles_.R[j], up, g, particles_.inv_m[i], particles_.inv_m[j])) continue;
+      if (!pair_geometry(i, k, j, g)) continue;
       e.elastic += contact_elastic_energy(g, particle_law_, spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(particles_.R[i], particles_.R[j]));
       ++e.contacts;
@@ -74,12 +85,11 @@ std::vector<ContactReport> World::contacts() const {
   };
   with_effect_set(config_.effects, [&](auto effects) {
     using EffectSet = decltype(effects);
-    const Vec3 up{0, 0, 1};
     for (std::size_t i = 0; i < pairs_.rows() && i < n; ++i)
       for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
         const std::uint32_t j = pairs_.other[k];
         ContactGeometry g;
-        if (!contact_geometry(p.x[i], p.R[i], p.x[j], p.R[j], up, g, p.inv_m[i], p.inv_m[j])) continue;
+        if (!pair_geometry(i, k, j, g)) continue;
         // Copies of the springs: the report changes nothing.
         Vec3 u_s = pairs_.u_s.empty() ? Vec3{} : pairs_.u_s[k], u_r = pairs_.u_r.empty() ? Vec3{} : pairs_.u_r[k];
         double u_t = pairs_.u_t.empty() ? 0.0 : pairs_.u_t[k];

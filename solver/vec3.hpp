@@ -57,4 +57,31 @@ struct Box {
   }
 };
 
+// Periodic axes of a domain, as bits: 1 x, 2 y, 4 z (docs/physics.md
+// section 12: periodic boundaries).
+constexpr unsigned kPeriodicX = 1u, kPeriodicY = 2u, kPeriodicZ = 4u;
+constexpr bool periodic_along(unsigned axes, int k) { return (axes >> k) & 1u; }
+
+// The box with its periodic axes open to infinity: what a particle must stay
+// inside (a particle leaving through a periodic face comes back through the
+// other). The same box when no axis is periodic.
+inline Box open_along(const Box& b, unsigned axes) {
+  Box o = b;
+  const double inf = HUGE_VAL;
+  for (int k = 0; k < 3; ++k)
+    if (periodic_along(axes, k)) o.lo[k] = -inf, o.hi[k] = inf;
+  return o;
+}
+
+// p brought into [lo, hi) along the periodic axes by whole periods.
+inline Vec3 wrap_into(const Box& b, unsigned axes, Vec3 p) {
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic_along(axes, k) || !std::isfinite(p[k])) continue;
+    const double L = b.hi[k] - b.lo[k];
+    if (p[k] < b.lo[k] || p[k] >= b.hi[k]) p[k] -= L * std::floor((p[k] - b.lo[k]) / L);
+    if (p[k] >= b.hi[k]) p[k] = b.lo[k];  // a rounding of lo - tiny + L up to hi
+  }
+  return p;
+}
+
 }  // namespace tinydem

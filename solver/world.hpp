@@ -23,6 +23,14 @@ struct WorldConfig {
   double dt = 0;                // s; 0 = reference_dt of the smallest radius
   unsigned effects = 0;         // Effect bits
   Box domain;                   // particles that leave it are removed
+  // Axes along which the domain is periodic (kPeriodicX | kPeriodicY |
+  // kPeriodicZ of vec3.hpp; docs/physics.md section 12): a particle leaving
+  // through one face comes in through the other, and contacts act across
+  // the faces. Positions are brought back into the domain at each list
+  // rebuild; between rebuilds they may lie up to a skin outside. Each
+  // period must be at least 2 (2 r_max + skin). 0: none, and the step runs
+  // exactly the code it runs without this setting.
+  unsigned periodic = 0;
   double skin = 0;              // m; 0 = 0.25 of the smallest radius
   double radius_min = 0, radius_max = 0;  // radii to expect (spawns); 0 = from the particles
   // Particles per force block; 0 = block_size_for(the particle count). Set
@@ -77,6 +85,7 @@ struct Energies {
 int block_size_for(std::size_t particles);
 
 struct StepMachinery;  // solver/fast/step_machinery.hpp
+struct ContactGeometry;  // solver/contact.hpp
 
 // Owns the World's StepMachinery, copied with it. Its members are defined
 // in solver/fast/, so that this header does not depend on that folder.
@@ -190,9 +199,9 @@ class World {
   void compute_forces();
   Motion integrate();
   void check_lists(const Motion& m);  // rebuild at the next step when the skin is used up
-  template <class EffectSet>
+  template <class EffectSet, bool kPeriodic>
   void compute_forces();
-  template <class EffectSet>
+  template <class EffectSet, bool kPeriodic>
   void mesh_forces(std::size_t i);
   template <class EffectSet, bool kOrientation>
   Motion integrate();
@@ -215,8 +224,12 @@ class World {
   void move_mesh();
   void update_face_normals();
   void remove_escaped();
+  bool pair_geometry(std::size_t i, std::uint32_t k, std::uint32_t j, ContactGeometry& g) const;  // diagnostics.cpp
+  void wrap_positions();                   // along the periodic axes, into the domain (at a rebuild)
 
   WorldConfig config_;
+  Box escape_box_;     // the domain, open along the periodic axes: particles that leave it are removed
+  PairImages images_;  // the periodic images (all zero shifts without periodic axes)
   Mesh mesh_;
   Particles particles_;
   ContactLaw particle_law_, wall_law_;

@@ -40,18 +40,26 @@ void World::update_neighbours() {
 }
 
 void World::compute_forces() {
-  with_effect_set(config_.effects, [this](auto effects) { compute_forces<decltype(effects)>(); });
+  // Periodic or not is chosen here, once per step: a run without periodic
+  // axes runs the force loop it always did, compiled as it always was.
+  if (config_.periodic)
+    with_effect_set(config_.effects, [this](auto effects) { compute_forces<decltype(effects), true>(); });
+  else
+    with_effect_set(config_.effects, [this](auto effects) { compute_forces<decltype(effects), false>(); });
 }
 
 World::Motion World::integrate() {
   return with_effect_set(config_.effects, [this](auto effects) {
-    return config_.orientation ? integrate<decltype(effects), true>() : integrate<decltype(effects), false>();
+    using Motion = MotionEffects<decltype(effects)>;  // the integrator reads rotation and drag alone
+    return config_.orientation ? integrate<Motion, true>() : integrate<Motion, false>();
   });
 }
 
 // Forces and torques of every contact into force_ and torque_
 // (docs/physics.md sections 3-9), summed in the order block_size_ fixes.
-template <class EffectSet>
+// With kPeriodic each pair's separation is taken to the image of j its
+// list entry names (section 12.3).
+template <class EffectSet, bool kPeriodic>
 void World::compute_forces() {
   const Particles& p = particles_;
   const std::size_t n = p.size();
@@ -67,7 +75,8 @@ void World::compute_forces() {
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const std::uint32_t j = pairs_.other[k];
       ContactResult res;  // zero unless they touch
-      const Vec3 d = p.x[i] - p.x[j];
+      Vec3 d = p.x[i] - p.x[j];
+      if constexpr (kPeriodic) d += images_.shift[pairs_.image[k]];
       const double reach = p.R[i] + p.R[j], dist2 = norm2(d);
       if (dist2 < reach * reach) {
         const ContactGeometry g =
@@ -92,7 +101,7 @@ void World::compute_forces() {
     }
   }
   if constexpr (EffectSet::mesh)
-    for (std::size_t i = 0; i < n; ++i) mesh_forces<EffectSet>(i);
+    for (std::size_t i = 0; i < n; ++i) mesh_forces<EffectSet, kPeriodic>(i);
   // The reactions on particles of later blocks, last, in pair order.
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
@@ -104,8 +113,11 @@ void World::compute_forces() {
 }
 
 // Particle i against the mesh (docs/physics.md sections 3-9): a wall takes
-// no reaction.
-template <class EffectSet>
+// no reaction. Meshes are not imaged: kPeriodic changes nothing here, but
+// gives each variant of compute_forces its own copy, so that the one of
+// runs without periodic axes is compiled (inlined) exactly as it was
+// before periodic runs existed, and keeps its bits.
+template <class EffectSet, bool kPeriodic>
 void World::mesh_forces(std::size_t i) {
   const Particles& p = particles_;
   for_each_mesh_touch<EffectSet>(i, p, mesh_, face_n_, mesh_pairs_, [&](const MeshTouch& t) {
@@ -145,7 +157,7 @@ World::Motion World::integrate() {
     m.lo = {std::min(m.lo.x, moved.x), std::min(m.lo.y, moved.y), std::min(m.lo.z, moved.z)};
     m.hi = {std::max(m.hi.x, moved.x), std::max(m.hi.y, moved.y), std::max(m.hi.z, moved.z)};
     m.speed2 = std::max(m.speed2, norm2(p.v[i]));
-    if (!config_.domain.contains(p.x[i])) escaped_[i] = 1, ++m.outside;
+    if (!escape_box_.contains(p.x[i])) escaped_[i] = 1, ++m.outside;
   }
   return m;
 }

@@ -228,7 +228,10 @@ void Deck::header() {
   comment("Run: mpirun -np N liggghts -in in.tinydem (in this directory); README says what differs from tinydem.");
   line("atom_style      granular");
   line("atom_modify     map array");
-  line("boundary        f f f");
+  // Periodic axes are periodic in LIGGGHTS too; the others fixed.
+  std::string boundary = "boundary       ";
+  for (unsigned axis : {kPeriodicX, kPeriodicY, kPeriodicZ}) boundary += (s_.periodic & axis) ? " p" : " f";
+  line(boundary);
   line("newton          off");
   line("communicate     single vel yes");
   line("units           si");
@@ -310,8 +313,16 @@ void Deck::materials() {
 void Deck::data_file() {
   std::string d = "tinydem scene " + s_.name + ": the particles (type 1) and the mesh's points (type 2, frozen)\n\n";
   std::vector<const Element*> points;
+  // Along a periodic axis the mesh extends past the faces with copies of
+  // itself (docs/scene-format.md): LIGGGHTS makes those images itself, and
+  // takes only atoms inside the box.
+  auto inside_period = [&](const Vec3& x) {
+    for (int c = 0; c < 3; ++c)
+      if ((s_.periodic & (kPeriodicX << c)) && !(x[c] >= s_.domain.lo[c] && x[c] < s_.domain.hi[c])) return false;
+    return true;
+  };
   for (const Element& e : s_.mesh.elements)
-    if (e.shape == Shape::Point) points.push_back(&e);
+    if (e.shape == Shape::Point && inside_period(e.v[0])) points.push_back(&e);
   bumps_ = !points.empty();
   const std::size_t n = s_.particles.size() + points.size();
   d += fmt("%zu atoms\n2 atom types\n\n", n);

@@ -167,9 +167,28 @@ unsigned read_effects(const Reader& r, const Section& s) {
   return bits;
 }
 
+// run.periodic: ["x", "y"] -> kPeriodicX | kPeriodicY.
+unsigned read_periodic(const Reader& r, const Section& s) {
+  const toml::node* n = r.find(s, "periodic", false);
+  if (!n) return 0;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, "run.periodic", "expected an array of axes, e.g. [\"x\", \"y\"]");
+  unsigned bits = 0;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string key = "run.periodic[" + std::to_string(i) + "]";
+    const std::string axis = r.string(e, key);
+    const unsigned bit = axis == "x" ? kPeriodicX : axis == "y" ? kPeriodicY : axis == "z" ? kPeriodicZ : 0u;
+    if (!bit) r.fail(&e, key, "unknown axis '" + axis + "'; allowed: x, y, z");
+    if (bits & bit) r.fail(&e, key, "axis '" + axis + "' named twice");
+    bits |= bit;
+  }
+  return bits;
+}
+
 // [run]; returns the node of particles_file, read later (after [[particle]]).
 const toml::node* read_run(const Reader& r, const Section& s, Scene& scene) {
-  r.check_keys(s, {"duration", "frames", "dt", "gravity", "effects", "domain", "particles_file", "skin"});
+  r.check_keys(s, {"duration", "frames", "dt", "gravity", "effects", "domain", "particles_file", "skin", "periodic"});
   scene.duration = r.number(s, "duration", kPositive);
   scene.frames = static_cast<int>(r.integer(s, "frames", 1));
   scene.dt = r.number(s, "dt", kPositive, 0.0);  // 0 = the reference step (docs/physics.md section 11)
@@ -177,6 +196,7 @@ const toml::node* read_run(const Reader& r, const Section& s, Scene& scene) {
   scene.effects = read_effects(r, s);
   scene.domain = r.box(s, "domain");
   scene.skin = r.number(s, "skin", kNonNegative, 0.0);
+  scene.periodic = read_periodic(r, s);
   const toml::node* file = r.find(s, "particles_file", false);
   if (file) r.string(*file, "run.particles_file");
   return file;
@@ -184,7 +204,7 @@ const toml::node* read_run(const Reader& r, const Section& s, Scene& scene) {
 
 Material read_material(const Reader& r, const Section& s) {
   r.check_keys(s, {"density", "young", "poisson", "restitution", "sliding_friction", "rolling_friction",
-                   "twisting_friction", "viscosity", "normal_force"});
+                   "twisting_friction", "viscosity", "normal_force", "surface_energy"});
   Material m;
   m.density = r.number(s, "density", kPositive);
   m.young = r.number(s, "young", kPositive);
@@ -194,6 +214,7 @@ Material read_material(const Reader& r, const Section& s) {
   m.rolling_friction = r.number(s, "rolling_friction", kNonNegative, 0.1);
   m.twisting_friction = r.number(s, "twisting_friction", kNonNegative, 2.0 / 3.0 * m.sliding_friction);
   m.viscosity = r.number(s, "viscosity", kNonNegative, 0.0);
+  m.surface_energy = r.number(s, "surface_energy", kNonNegative, 0.0);  // docs/physics.md section 5.3
   // docs/physics.md section 5.2: keep the attractive end of a damped contact, or floor it at zero
   m.normal_force = choice(r, s, "normal_force", {"signed", "floored"}, "signed") == "floored" ? NormalForce::Floored
                                                                                              : NormalForce::Signed;
@@ -201,16 +222,18 @@ Material read_material(const Reader& r, const Section& s) {
 }
 
 // Walls share the particle material's restitution and friction (the contact
-// law takes those from the particle); only the elastic constants differ.
+// law takes those from the particle); only the elastic constants differ,
+// and the surface energy, which is the particles' unless set.
 Material read_wall(const Reader& r, const std::optional<Section>& s, const Material& particle) {
   Material wall = particle;
   if (!s) {
     wall.young = kInf;  // rigid
     return wall;
   }
-  r.check_keys(*s, {"young", "poisson"});
+  r.check_keys(*s, {"young", "poisson", "surface_energy"});
   wall.young = r.number(*s, "young", kPositive);
   wall.poisson = r.number(*s, "poisson", kPoisson);
+  wall.surface_energy = r.number(*s, "surface_energy", kNonNegative, particle.surface_energy);
   return wall;
 }
 

@@ -279,6 +279,48 @@ void check_overlaps(const ParticleNames& names, const Scene& scene) {
     }
 }
 
+// Periodic axes: each period at least 2 (2 r_max + skin), so that a pair is
+// in reach through one image at most; and a mesh that comes within
+// 2 r_max + skin of a periodic face (a particle's diameter and the skin)
+// extends that far beyond it: meshes are not imaged, and a particle near
+// the face, or up to a skin past it before it is brought back, must meet
+// the mesh its image would.
+void check_periodic(const Reader& r, const toml::table& root, const Scene& scene) {
+  if (!scene.periodic) return;
+  double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
+  for (const ParticleRow& q : scene.particles) r_min = std::min(r_min, q.R), r_max = std::max(r_max, q.R);
+  for (const SpawnSpec& s : scene.spawns) r_min = std::min(r_min, s.r_min), r_max = std::max(r_max, s.r_max);
+  if (r_max <= 0) return;
+  const double skin = scene.skin > 0 ? scene.skin : 0.25 * r_min;
+  const double reach = 2 * r_max + skin;
+  const Box& d = scene.domain;
+  const toml::node* at = key_node(root, "run", "periodic");
+  for (int c = 0; c < 3; ++c) {
+    if (!periodic_along(scene.periodic, c)) continue;
+    const double L = d.hi[c] - d.lo[c];
+    if (L < 2 * reach)
+      r.fail(at, "run.periodic",
+             std::string("the period along ") + kAxis[c] + " is " + num(L) +
+                 " m; expected at least 2 (2 r_max + skin) = " + num(2 * reach) + " m (r_max " + num(r_max) +
+                 " m, skin " + num(skin) + " m)");
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Element& e : scene.mesh.elements) {
+      if (!scene.mesh.groups[e.group].active) continue;
+      const Box b = element_bounds(e);
+      lo = std::min(lo, b.lo[c] - e.radius);
+      hi = std::max(hi, b.hi[c] + e.radius);
+    }
+    if (!(lo <= hi)) continue;  // no active mesh
+    const bool near_lo = lo < d.lo[c] + reach, near_hi = hi > d.hi[c] - reach;
+    if ((near_lo && lo > d.lo[c] - reach) || (near_hi && hi < d.hi[c] + reach))
+      r.fail(at, "run.periodic",
+             std::string("the mesh spans [") + num(lo) + ", " + num(hi) + "] along " + kAxis[c] +
+                 ", which is periodic over [" + num(d.lo[c]) + ", " + num(d.hi[c]) +
+                 "]: a mesh that comes within 2 r_max + skin = " + num(reach) +
+                 " m of a periodic face must extend that far beyond it (meshes are not imaged)");
+  }
+}
+
 }  // namespace
 
 void validate_scene(const Reader& r, const toml::table& root, Scene& scene, std::size_t particle_entries) {
@@ -288,6 +330,7 @@ void validate_scene(const Reader& r, const toml::table& root, Scene& scene, std:
   check_time_step(r, root, scene);
   check_particles_in_domain(names, scene);
   check_spawns(r, root, scene);
+  check_periodic(r, root, scene);
   check_overlaps(names, scene);
   warn_unused_coefficients(r, root, scene);
 }

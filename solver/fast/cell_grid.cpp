@@ -9,9 +9,10 @@
 
 namespace tinydem {
 
-CellGrid CellGrid::make(const Box& domain, double min_edge, std::int64_t max_cells) {
+CellGrid CellGrid::make(const Box& domain, double min_edge, std::int64_t max_cells, unsigned periodic) {
   CellGrid g;
   g.domain = domain;
+  g.periodic = periodic;
   const Vec3 size = domain.hi - domain.lo;
   const double volume = size.x * size.y * size.z;
   g.edge = std::max(min_edge, std::cbrt(volume / double(max_cells)));
@@ -23,6 +24,15 @@ CellGrid CellGrid::make(const Box& domain, double min_edge, std::int64_t max_cel
     if (g.count() <= max_cells) break;
     g.edge *= 1.1;  // thin domains: cbrt underestimates the edge that fits
   }
+  g.cell = {g.edge, g.edge, g.edge};
+  // Along a periodic axis whole cells tile the period: floor(L / edge) of
+  // them, each at least edge.
+  int* n[3] = {&g.nx, &g.ny, &g.nz};
+  for (int k = 0; k < 3; ++k)
+    if (periodic_along(periodic, k)) {
+      *n[k] = std::max(1, static_cast<int>(std::floor(size[k] / g.edge)));
+      g.cell[k] = size[k] / *n[k];
+    }
   return g;
 }
 

@@ -13,20 +13,24 @@ namespace tinydem {
 
 struct CellGrid {
   Box domain;
-  double edge = 1;
+  double edge = 1;  // the smallest cell edge
+  // Each axis's cell edge: edge, except along a periodic axis, where the
+  // cells tile the period exactly (n whole cells of at least edge).
+  Vec3 cell{1, 1, 1};
   int nx = 1, ny = 1, nz = 1;
+  unsigned periodic = 0;  // the axes along which the cells wrap (kPeriodicX, ...)
 
-  static CellGrid make(const Box& domain, double min_edge, std::int64_t max_cells = 1 << 22);
+  static CellGrid make(const Box& domain, double min_edge, std::int64_t max_cells = 1 << 22, unsigned periodic = 0);
 
   std::int64_t count() const { return std::int64_t(nx) * ny * nz; }
-  int coord(double p, double lo, int n) const {
-    const int c = static_cast<int>((p - lo) / edge);
+  int coord(double p, double lo, double step, int n) const {
+    const int c = static_cast<int>((p - lo) / step);
     return std::clamp(c, 0, n - 1);
   }
   void coords(const Vec3& p, int& cx, int& cy, int& cz) const {
-    cx = coord(p.x, domain.lo.x, nx);
-    cy = coord(p.y, domain.lo.y, ny);
-    cz = coord(p.z, domain.lo.z, nz);
+    cx = coord(p.x, domain.lo.x, cell.x, nx);
+    cy = coord(p.y, domain.lo.y, cell.y, ny);
+    cz = coord(p.z, domain.lo.z, cell.z, nz);
   }
   std::int64_t index(int cx, int cy, int cz) const { return (std::int64_t(cz) * ny + cy) * nx + cx; }
   std::int64_t index(const Vec3& p) const {

@@ -191,9 +191,78 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
     std::sort(out.other.begin() + out.start[i], out.other.begin() + out.start[i + 1]);
 }
 
+// With periodic axes: every particle looks into its own cell and its 26
+// neighbours, wrapped along the periodic axes (each cell once: with two
+// cells along an axis, its left and right neighbour are the same cell), and
+// keeps the partners j > i whose nearest image is in reach. Each pair is
+// tested twice (from i and from j) and kept once. A period of at least two
+// cell edges leaves one image of j in reach at most.
+void build_pair_list_periodic(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin,
+                              const PairImages& images, PairList& out, ListScratch& scratch) {
+  const std::size_t n = p.size();
+  const std::size_t chunks = chunks_of(n);
+  // Per chunk: its rows' partners in order, each (j << 8 | image code).
+  std::vector<std::vector<std::uint64_t>> found(chunks);
+  out.start.assign(n + 1, 0);
+  for_each_chunk(chunks, std::int64_t(n) > kParallelMin, [&](std::size_t c) {
+    std::vector<std::uint64_t> buffer;
+    const std::size_t lo = c * kChunk, hi = std::min(n, lo + kChunk);
+    const int counts[3] = {grid.nx, grid.ny, grid.nz};
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t first = buffer.size();
+      const Vec3 x_i = p.x[i];
+      const double R_i = p.R[i];
+      int cc[3];
+      grid.coords(x_i, cc[0], cc[1], cc[2]);
+      // The distinct neighbour coordinates along each axis.
+      int near[3][3] = {}, many[3] = {};
+      for (int k = 0; k < 3; ++k) {
+        many[k] = 0;
+        for (int o = -1; o <= 1; ++o) {
+          int q = cc[k] + o;
+          if (periodic_along(grid.periodic, k))
+            q = (q + counts[k]) % counts[k];
+          else if (q < 0 || q >= counts[k])
+            continue;
+          bool seen = false;
+          for (int m = 0; m < many[k]; ++m) seen |= near[k][m] == q;
+          if (!seen) near[k][many[k]++] = q;
+        }
+      }
+      for (int a = 0; a < many[2]; ++a)
+        for (int b = 0; b < many[1]; ++b)
+          for (int e = 0; e < many[0]; ++e) {
+            const std::int64_t cell = grid.index(near[0][e], near[1][b], near[2][a]);
+            for (std::uint32_t k = bins.start[cell]; k < bins.start[cell + 1]; ++k) {
+              const std::uint32_t j = bins.items[k];
+              if (j <= i) continue;
+              const std::uint8_t code = images.nearest(x_i, p.x[j]);
+              const double reach = R_i + p.R[j] + skin;
+              if (norm2(x_i - p.x[j] + images.shift[code]) < reach * reach)
+                buffer.push_back(std::uint64_t(j) << 8 | code);
+            }
+          }
+      std::sort(buffer.begin() + first, buffer.end());
+      out.start[i + 1] = static_cast<std::uint32_t>(buffer.size() - first);
+    }
+    found[c].swap(buffer);
+  });
+  (void)scratch;
+  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  out.other.resize(out.start[n]);
+  out.image.resize(out.start[n]);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::size_t to = out.start[c * kChunk];
+    for (const std::uint64_t v : found[c]) {
+      out.other[to] = std::uint32_t(v >> 8);
+      out.image[to++] = std::uint8_t(v & 0xff);
+    }
+  }
+}
+
 void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out) {
   const std::size_t cells = static_cast<std::size_t>(grid.count());
-  const double half_diagonal = 0.5 * std::sqrt(3.0) * grid.edge;
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * std::max({grid.cell.x, grid.cell.y, grid.cell.z});
   std::vector<std::pair<std::uint32_t, std::uint32_t>> hits;  // (cell, element), elements ascending
   for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
     const Element& el = mesh.elements[e];
@@ -207,7 +276,8 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y)
         for (int x = lo[0]; x <= hi[0]; ++x) {
-          const Vec3 centre = grid.domain.lo + grid.edge * Vec3{x + 0.5, y + 0.5, z + 0.5};
+          const Vec3 centre =
+              grid.domain.lo + Vec3{grid.cell.x * (x + 0.5), grid.cell.y * (y + 0.5), grid.cell.z * (z + 0.5)};
           if (norm2(centre - closest_point(el, centre)) <= cell_reach * cell_reach)
             hits.emplace_back(static_cast<std::uint32_t>(grid.index(x, y, z)), static_cast<std::uint32_t>(e));
         }

@@ -38,6 +38,11 @@ struct CellBins {
 void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin, PairList& out,
                      ListScratch& scratch);
 
+// The same with periodic axes (grid.periodic, images of the same axes): the
+// pairs whose nearest image is in reach, with that image in out.image.
+void build_pair_list_periodic(const CellGrid& grid, const CellBins& bins, const Particles& p, double skin,
+                              const PairImages& images, PairList& out, ListScratch& scratch);
+
 // Mesh elements registered in the cells they may touch: an element is listed
 // in every cell within reach (its radius + r_max + skin) of it.
 void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double skin, CellBins& out);

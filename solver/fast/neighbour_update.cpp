@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "solver/effects.hpp"
@@ -43,7 +45,16 @@ bool World::is_free(const Vec3& x, double R) const {
     return norm2(particles_.x[j] - x) < reach * reach;
   };
   std::size_t first_unbinned = 0;
-  if (rebuilds_ > 0 && binned <= particles_.size()) {
+  if (config_.periodic) {
+    // Every particle, at its nearest image (a spawn's search: not per step).
+    const Vec3 x_in = wrap_into(config_.domain, config_.periodic, x);
+    for (std::size_t j = 0; j < particles_.size(); ++j) {
+      const Vec3 x_j = wrap_into(config_.domain, config_.periodic, particles_.x[j]);
+      const double reach = R + particles_.R[j];
+      if (norm2(x_in - x_j + images_.shift[images_.nearest(x_in, x_j)]) < reach * reach) return false;
+    }
+    first_unbinned = particles_.size();
+  } else if (rebuilds_ > 0 && binned <= particles_.size()) {
     // Binned particles have moved at most moved_ (the integrator's
     // max |x - x_built|) since they were binned.
     const double reach = R + binned_r_max_ + moved_;
@@ -106,6 +117,10 @@ void World::rebuild(bool sort) {
     old_index[i] = o < old_rows ? o : kNoIndex;
   }
   pending_order_.clear();
+  // Positions come back into the domain along the periodic axes here only:
+  // between rebuilds the displacements since the build stay continuous,
+  // and each pair's image, chosen now, stays right until the next build.
+  wrap_positions();
   if (sort && n > 0) {
     // Order by a grid of edge 2 r_max, which does not depend on the skin.
     const std::int64_t cells = std::min(std::max<std::int64_t>(1 << 16, 8 * n), tile_order_max_cells(n));
@@ -123,7 +138,12 @@ void World::rebuild(bool sort) {
   }
 
   const double edge = 2 * r_max + config_.skin;
-  const CellGrid grid = CellGrid::make(config_.domain, edge, std::max<std::int64_t>(1 << 16, 16 * n));
+  for (int k = 0; k < 3; ++k)
+    if (periodic_along(config_.periodic, k) && images_.period[k] < 2 * edge)
+      throw std::invalid_argument("periodic domain: each period must be at least 2 (2 r_max + skin) = " +
+                                  std::to_string(2 * edge) + " m");
+  const CellGrid grid =
+      CellGrid::make(config_.domain, edge, std::max<std::int64_t>(1 << 16, 16 * n), config_.periodic);
   const bool grid_changed = grid.edge != m.grid.edge || grid.nx != m.grid.nx || grid.ny != m.grid.ny ||
                             grid.nz != m.grid.nz || r_max != binned_r_max_;
   m.grid = grid;
@@ -134,7 +154,10 @@ void World::rebuild(bool sort) {
   // ones (a long run then allocates little and does not fragment the heap),
   // and take their springs from the last ones, which keep them until then.
   std::swap(pairs_, m.old_pairs);
-  build_pair_list(m.grid, m.bins, particles_, config_.skin, pairs_, m.list_scratch);
+  if (config_.periodic)
+    build_pair_list_periodic(m.grid, m.bins, particles_, config_.skin, images_, pairs_, m.list_scratch);
+  else
+    build_pair_list(m.grid, m.bins, particles_, config_.skin, pairs_, m.list_scratch);
   pairs_.size_history(config_.effects);
   carry_history(m.old_pairs, pairs_, old_index, true);
 
@@ -278,8 +301,18 @@ void World::restore_machinery(double moved) {
   m.measure_displacements = true;
   // What the last rebuild derived from x_built and mesh_built.
   const std::size_t n_built = x_built_.size();
-  m.grid = CellGrid::make(config_.domain, 2 * binned_r_max_ + config_.skin, std::max<std::int64_t>(1 << 16, 16 * n_built));
+  m.grid = CellGrid::make(config_.domain, 2 * binned_r_max_ + config_.skin, std::max<std::int64_t>(1 << 16, 16 * n_built),
+                          config_.periodic);
   m.bins.build(m.grid, x_built_, m.list_scratch);
+  // Each pair's image, as the build chose it: the nearest one at the
+  // positions of the build (the state does not store it).
+  pairs_.image.clear();
+  if (config_.periodic && pairs_.rows() == x_built_.size()) {
+    pairs_.image.resize(pairs_.size());
+    for (std::size_t i = 0; i < pairs_.rows(); ++i)
+      for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
+        pairs_.image[k] = images_.nearest(x_built_[i], x_built_[pairs_.other[k]]);
+  }
   if (!mesh_built_.empty()) {
     Mesh built = mesh_;
     built.elements = mesh_built_;

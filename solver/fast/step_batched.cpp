@@ -42,6 +42,70 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+// Where collect_touching is in a block's pairs: the row, the pair, and the
+// block's next cross pair (a pair whose j lies past the block).
+struct PairCursor {
+  std::size_t i;
+  std::uint32_t k, cross_pair;
+};
+
+// The arrays the pair loop reads, as plain pointers: through the vectors,
+// their data pointers would be reloaded after every store.
+struct PairLoop {
+  const Vec3* x;
+  const double* R;
+  const std::uint32_t *start, *other, *deferred_of;
+  Vec3 *deferred_F, *deferred_T;
+  const PairImages& images;
+};
+
+// The touching pairs of rows [cursor.i, hi) into batch, from pair cursor.k
+// on, until the batch is full (returns true, the cursor at the next pair)
+// or the rows end (false). Pairs apart have their springs erased and their
+// deferred reactions zeroed. With kPeriodic each pair's separation is taken
+// to the image of j its list entry names; without, this is the loop of a run
+// that has no periodic axes.
+template <class EffectSet, bool kPeriodic>
+[[gnu::always_inline]] inline bool collect_touching(const PairLoop& a, std::size_t hi, PairList& pairs,
+                                                    PairCursor& cursor, PairBatch& batch) {
+  std::uint32_t k = cursor.k, cross_pair = cursor.cross_pair;
+  [[maybe_unused]] const std::uint8_t* const image = kPeriodic ? pairs.image.data() : nullptr;
+  for (std::size_t i = cursor.i; i < hi; ++i) {
+    const Vec3 x_i = a.x[i];
+    const double R_i = a.R[i];
+    for (const std::uint32_t end = a.start[i + 1]; k < end;) {
+      const std::uint32_t j = a.other[k];
+      const std::uint32_t s = j < hi ? kNoIndex : a.deferred_of[cross_pair++];
+      Vec3 d = x_i - a.x[j];
+      if constexpr (kPeriodic) d += a.images.shift[image[k]];
+      const double reach = R_i + a.R[j], dist2 = norm2(d);
+      if (dist2 >= reach * reach) {  // within the skin, not touching
+        pairs.erase_history(k);
+        if (s != kNoIndex) {
+          a.deferred_F[s] = {};
+          if constexpr (EffectSet::rotation) a.deferred_T[s] = {};
+        }
+        ++k;
+        continue;
+      }
+      const int l = batch.count++;
+      batch.k[l] = k;
+      batch.i[l] = std::uint32_t(i);
+      batch.j[l] = j;
+      batch.deferred[l] = s;
+      batch.d.set(l, d);
+      batch.dist2[l] = dist2;
+      ++k;
+      if (batch.count == kBatch) {
+        cursor = {i, k, cross_pair};
+        return true;
+      }
+    }
+  }
+  cursor = {hi, k, cross_pair};
+  return false;
+}
+
 void World::step_batched() {
   with_effect_set(config_.effects, [this](auto effects) { FastPath::step<decltype(effects)>(*this); });
 }
@@ -97,6 +161,7 @@ void FastPath::step(World& w) {
   const std::uint32_t* const deferred_of = m.deferred_of.data();
   Vec3* const deferred_F = m.deferred_F.data();
   Vec3* const deferred_T = m.deferred_T.data();
+  const PairImages& images = w.images_;
 
   BlockQueue& queue = m.block_queue;
   queue.rebalance(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
@@ -114,9 +179,9 @@ void FastPath::step(World& w) {
       Vec3* const t = !EffectSet::rotation ? nullptr : integrate_here ? scratch.t.data() - lo : w.torque_.data();
       auto integrate = [&](std::size_t a) {
         if (a == b)
-          integrate_block_number<EffectSet>(w, a, f, t);
+          integrate_block_number<MotionEffects<EffectSet>>(w, a, f, t);
         else
-          integrate_block_number<EffectSet>(w, a, w.force_.data(), w.torque_.data());  // a waited for b: its forces are in force_
+          integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());  // a waited for b: its forces are in force_
       };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
@@ -124,8 +189,8 @@ void FastPath::step(World& w) {
       }
       PairBatch batch;
       auto run_batch = [&] {
-        gather_lanes<EffectSet>(batch, sources);
-        contact_forces<EffectSet>(batch, w.particle_law_, dt);
+        gather_lanes<LawEffects<EffectSet>>(batch, sources);
+        contact_forces<LawEffects<EffectSet>>(batch, w.particle_law_, dt);
         for (int l = 0; l < batch.count; ++l) {
           const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.deferred[l];
           const Vec3 F = batch.F.get(l);
@@ -144,34 +209,17 @@ void FastPath::step(World& w) {
         }
         batch.count = 0;
       };
-      std::uint32_t cross_pair = m.first_cross_pair[b];
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 x_i = x[i];
-        const double R_i = R[i];
-        for (std::uint32_t k = start[i], end = start[i + 1]; k < end; ++k) {
-          const std::uint32_t j = other[k];
-          const std::uint32_t s = j < hi ? kNoIndex : deferred_of[cross_pair++];
-          const Vec3 d = x_i - x[j];
-          const double reach = R_i + R[j], dist2 = norm2(d);
-          if (dist2 >= reach * reach) {  // within the skin, not touching
-            pairs.erase_history(k);
-            if (s != kNoIndex) {
-              deferred_F[s] = {};
-              if constexpr (EffectSet::rotation) deferred_T[s] = {};
-            }
-            continue;
-          }
-          const int l = batch.count++;
-          batch.k[l] = k;
-          batch.i[l] = std::uint32_t(i);
-          batch.j[l] = j;
-          batch.deferred[l] = s;
-          batch.d.set(l, d);
-          batch.dist2[l] = dist2;
-          if (batch.count == kBatch) run_batch();
-        }
+      // The block's pairs, batch by batch: collect_touching fills the batch
+      // and says whether it stopped because the batch was full. Periodic
+      // or not is decided once per batch, never per pair.
+      PairCursor cursor{lo, start[lo], m.first_cross_pair[b]};
+      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images};
+      for (;;) {
+        const bool full = images.axes ? collect_touching<EffectSet, true>(loop, hi, pairs, cursor, batch)
+                                      : collect_touching<EffectSet, false>(loop, hi, pairs, cursor, batch);
+        run_batch();
+        if (!full) break;
       }
-      run_batch();
       // Mesh forces come last in each particle's sum, as in compute_forces:
       // no pair after particle i's own row adds to f[i].
       if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(w, b, f, t);
@@ -207,7 +255,7 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
   PairList& mesh_pairs = w.mesh_pairs_;
   WallBatch b;
   auto run = [&] {
-    wall_forces<EffectSet>(b, w.wall_law_, w.config_.dt);
+    wall_forces<LawEffects<EffectSet>>(b, w.wall_law_, w.config_.dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.i[l], k = b.k[l];
       f[i] += b.F.get(l);
@@ -216,6 +264,7 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
       if constexpr (EffectSet::rolling) mesh_pairs.u_r[k] = b.u_r.get(l);
       if constexpr (EffectSet::twisting) mesh_pairs.u_t[k] = b.u_t[l];
     }
+    write_ghost_copies<EffectSet>(b, mesh_pairs);
     b.count = 0;
   };
   // Rows whose particle has not moved far enough since the build to reach
@@ -238,6 +287,9 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
       if constexpr (EffectSet::rolling) b.u_r.set(l, mesh_pairs.u_r[touch.k]);
       if constexpr (EffectSet::twisting) b.u_t[l] = mesh_pairs.u_t[touch.k];
       if (b.count == kBatch) run();
+    }, [&](std::uint32_t ghost, std::uint32_t keep) {
+      if (!b.queue_copy(keep, ghost)) copy_springs<EffectSet>(mesh_pairs, keep, ghost);  // keep is written back
+      if (b.copies == WallBatch::kCopies) run();
     });
   }
   run();
@@ -270,9 +322,9 @@ void FastPath::integrate_block(World& w, std::size_t b, Vec3* f, Vec3* t, Motion
   const MotionArrays a{p.x.data(),        p.v.data(), p.w.data(),     f,           t,
                        w.x_built_.data(), p.R.data(), p.inv_m.data(), p.inv_I.data(), w.drag_coeff_};
   const int outside = tally.outside;
-  advance_translations<EffectSet>(a, lo, hi, config.gravity, dt, config.domain, tally, m.measure_displacements);
+  advance_translations<EffectSet>(a, lo, hi, config.gravity, dt, w.escape_box_, tally, m.measure_displacements);
   if (tally.outside != outside)
-    for (std::size_t i = lo; i < hi; ++i) w.escaped_[i] |= !config.domain.contains(p.x[i]);
+    for (std::size_t i = lo; i < hi; ++i) w.escaped_[i] |= !w.escape_box_.contains(p.x[i]);
   if constexpr (EffectSet::rotation && !kOrientation) advance_spins<EffectSet>(a, lo, hi, dt);
   if constexpr (EffectSet::rotation && kOrientation) {
     for (std::size_t i0 = lo; i0 < hi; i0 += kLanes) {
