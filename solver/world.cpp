@@ -18,8 +18,20 @@ World::World(const WorldConfig& config, Mesh mesh) : config_(config), mesh_(std:
   if (mesh_.groups.empty() && !mesh_.elements.empty()) mesh_.groups.push_back({});
   particle_law_ = make_contact_law(config_.material, config_.material);
   wall_law_ = make_contact_law(config_.material, config_.wall);
+  // Cohesion without a surface energy would cost and do nothing; without
+  // the effect a surface energy is not felt, nor counted in the energies.
+  if (particle_law_.adhesion == 0 && wall_law_.adhesion == 0) config_.effects &= ~kCohesion;
+  if (!(config_.effects & kCohesion)) particle_law_.adhesion = wall_law_.adhesion = 0;
   drag_coeff_ = 6.0 * M_PI * config_.material.viscosity;
+  config_.periodic &= kPeriodicX | kPeriodicY | kPeriodicZ;
+  escape_box_ = open_along(config_.domain, config_.periodic);
+  images_ = PairImages(config_.domain, config_.periodic);
   update_face_normals();
+}
+
+void World::wrap_positions() {
+  if (!config_.periodic) return;
+  for (Vec3& x : particles_.x) x = wrap_into(config_.domain, config_.periodic, x);
 }
 
 void World::update_face_normals() {

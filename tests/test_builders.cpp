@@ -589,7 +589,7 @@ TEST_CASE("builders take their parameters through any BuilderArgs", "[builders]"
   check_message(tinydem_test::input_error([&] { build("track", args); }), {"rail_radius", "> 0"});
   check_message(tinydem_test::input_error([&] { build("spiral", args); }), {"builder", "unknown builder 'spiral'", "bend"});
   CHECK(builder_names() ==
-        std::vector<std::string>{"revolution", "hourglass", "funnel", "silo", "box", "plate", "disc", "track", "bend"});
+        std::vector<std::string>{"revolution", "hourglass", "funnel", "silo", "box", "plate", "disc", "track", "bend", "rough_base", "drum"});
 }
 
 TEST_CASE("builders: bad parameters are input errors naming the key", "[builders]") {

@@ -19,6 +19,8 @@ const Entry kBuilders[] = {
     {"box", geometry::build_box},               {"plate", geometry::build_plate},
     {"disc", geometry::build_disc},             {"track", geometry::build_track},
     {"bend", geometry::build_bend},
+    {"rough_base", geometry::build_rough_base},
+    {"drum", geometry::build_drum},
 };
 
 }  // namespace

@@ -64,5 +64,7 @@ std::vector<BuiltPart> build_plate(const BuilderArgs& args);
 std::vector<BuiltPart> build_disc(const BuilderArgs& args);
 std::vector<BuiltPart> build_track(const BuilderArgs& args);
 std::vector<BuiltPart> build_bend(const BuilderArgs& args);
+std::vector<BuiltPart> build_rough_base(const BuilderArgs& args);  // rough_base.cpp
+std::vector<BuiltPart> build_drum(const BuilderArgs& args);        // drum.cpp
 
 }  // namespace tinydem::geometry

@@ -13,6 +13,8 @@
 namespace tinydem {
 
 std::unique_ptr<Probe> make_packing_probe(const MeasureSpec& spec);  // measure_packing.cpp
+std::unique_ptr<Probe> make_bagnold_probe(const MeasureSpec& spec);  // measure_bagnold.cpp
+std::unique_ptr<Probe> make_segregation_probe(const MeasureSpec& spec);  // measure_segregation.cpp
 
 std::unique_ptr<Probe> make_probe(const MeasureSpec& spec) {
   switch (spec.type) {
@@ -21,6 +23,8 @@ std::unique_ptr<Probe> make_probe(const MeasureSpec& spec) {
     case MeasureType::Rolling: return make_rolling_probe(spec);
     case MeasureType::Series: return make_series_probe(spec);
     case MeasureType::Packing: return make_packing_probe(spec);
+    case MeasureType::Bagnold: return make_bagnold_probe(spec);
+    case MeasureType::Segregation: return make_segregation_probe(spec);
   }
   return nullptr;
 }

@@ -8,8 +8,9 @@ namespace tinydem::scene_toml {
 
 namespace {
 
-const std::vector<std::string> kTypes = {"flow", "repose", "rolling", "packing"};
-const MeasureType kTypeValues[] = {MeasureType::Flow, MeasureType::Repose, MeasureType::Rolling, MeasureType::Packing};
+const std::vector<std::string> kTypes = {"flow", "repose", "rolling", "packing", "bagnold", "segregation"};
+const MeasureType kTypeValues[] = {MeasureType::Flow, MeasureType::Repose, MeasureType::Rolling, MeasureType::Packing,
+                                   MeasureType::Bagnold, MeasureType::Segregation};
 
 MeasureSpec read_measure(const Reader& r, const Section& s, const Scene& scene) {
   MeasureSpec m;
@@ -46,6 +47,18 @@ MeasureSpec read_measure(const Reader& r, const Section& s, const Scene& scene) 
     case MeasureType::Packing:
       r.check_keys(s, {"type", "name", "region", "interval"});
       m.region = r.box(s, "region");
+      break;
+    case MeasureType::Bagnold:
+      r.check_keys(s, {"type", "name", "base", "from", "bin", "interval"});
+      m.base = r.number(s, "base", kAnyNumber, 0.0);
+      m.from = r.number(s, "from", kNonNegative, -1.0);
+      m.bin = r.number(s, "bin", kNonNegative, 0.0);
+      break;
+    case MeasureType::Segregation:
+      r.check_keys(s, {"type", "name", "axis", "start", "interval"});
+      m.axis = r.vec3(s, "axis", Vec3{0, 1, 0});
+      if (!(norm(m.axis) > 0)) r.fail(r.find(s, "axis", true), s.name + ".axis", "expected a nonzero vector");
+      m.start = r.number(s, "start", kNonNegative, 0.0);
       break;
     case MeasureType::Series: break;  // [[probe]], read by probes.cpp
   }

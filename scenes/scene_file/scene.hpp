@@ -71,18 +71,21 @@ struct EventSpec {
 
 // [[measure]]: a quantity sampled at every frame into DIR/<name>.csv, with its
 // summary in DIR/summary.csv (scenes/measure*.cpp, docs/scene-format.md).
-enum class MeasureType { Flow, Repose, Rolling, Series, Packing };
+enum class MeasureType { Flow, Repose, Rolling, Series, Packing, Bagnold, Segregation };
 
 struct MeasureSpec {
   std::string name;
   MeasureType type = MeasureType::Flow;
   double below = 0;          // flow: particles whose centre is lower than this z have passed
   double interval = 0;       // s between samples; 0 = at the frames only
-  Vec3 axis;                 // repose: the heap's vertical axis passes through (axis.x, axis.y)
+  Vec3 axis;                 // repose: the heap's vertical axis passes through (axis.x, axis.y); segregation: the drum's axis (a direction)
   double base = 0;           // repose: z of the surface the heap stands on
   std::optional<Box> region; // rolling: only samples inside it count for the spin ratio; packing: the box measured
   double finish = 0;         // rolling: a marble has arrived when its centre is lower than this z
   double min_speed = 0.05;   // rolling: slower samples do not count for the spin ratio, m/s
+  double from = -1;          // bagnold: samples from this time on make the profile; < 0: the second half of the run
+  double bin = 0;            // bagnold: height of the profile's layers, m; 0 = the mean diameter
+  double start = 0;          // segregation: the start figures are those of the first sample at or after this time, s
   // series ([[probe]]): time series of chosen quantities at their own
   // interval, not at the frames.
   std::vector<std::uint32_t> ids;        // the particles; empty: sums over all of them
@@ -106,6 +109,7 @@ struct Scene {
   unsigned effects = 0;    // Effect bits as named in the file (mesh added when there are elements)
   Box domain;
   double skin = 0;         // neighbour-list skin, m; 0 = the default (a fraction of the smallest radius)
+  unsigned periodic = 0;   // periodic axes of the domain (kPeriodicX | kPeriodicY | kPeriodicZ)
 
   Material material;       // [material]
   Material wall;           // [wall_material]; young = infinity when omitted (rigid)
