@@ -145,6 +145,12 @@ inline double normal_force(double k_n, double c_n, double delta, double v_n, dou
   return std::max(k_n * delta - c_n * v_n, F_n_min);
 }
 
+// docs/physics.md section 5.3: DMT adhesion (Derjaguin, Muller and Toporov
+// 1975), a constant pull 2 pi w R* while the bodies overlap, w the work of
+// adhesion of the pair (ContactLaw::adhesion = 2 pi w). Its largest value,
+// reached as delta -> 0, is the pull-off force.
+inline double adhesion_force(const ContactLaw& law, double R_eff) { return law.adhesion * R_eff; }
+
 // docs/physics.md section 6: the tangential stiffness k_s = 8 G* a and
 // damping c_s = (c_s/c_n) c_n, shared by sliding and twisting (section 8).
 inline double shear_stiffness(const ContactLaw& law, double a) { return 8.0 * law.G_eff * a; }
@@ -269,7 +275,10 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
   const double F_n_abs = std::fabs(F_n);
 
   ContactResult out;
-  out.F = F_n * n;
+  if constexpr (EffectSet::cohesion)
+    out.F = (F_n - adhesion_force(law, g.R_eff)) * n;  // section 5.3: the limits below keep the load F_n
+  else
+    out.F = F_n * n;
 
   [[maybe_unused]] double k_s = 0, c_s = 0;
   if constexpr (EffectSet::sliding || EffectSet::twisting) {
@@ -309,13 +318,15 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
 }
 
 // docs/physics.md section 13: the elastic energy stored in one contact,
-// 2/5 k_n delta^2 + 1/2 k_s |u_s|^2 + 1/2 k_n |u_r|^2 + 1/2 k_s u_t^2.
+// 2/5 k_n delta^2 + 1/2 k_s |u_s|^2 + 1/2 k_n |u_r|^2 + 1/2 k_s u_t^2, and
+// the adhesion's -F_adh delta (zero unless the law has adhesion).
 inline double contact_elastic_energy(const ContactGeometry& g, const ContactLaw& law, const Vec3& u_s,
                                      const Vec3& u_r, double u_t) {
   const double a = contact_radius(g);
   const double k_n = normal_stiffness(law, a);
   const double k_s = shear_stiffness(law, a);
-  return 0.4 * k_n * g.delta * g.delta + 0.5 * k_s * norm2(u_s) + 0.5 * k_n * norm2(u_r) + 0.5 * k_s * u_t * u_t;
+  return 0.4 * k_n * g.delta * g.delta + 0.5 * k_s * norm2(u_s) + 0.5 * k_n * norm2(u_r) + 0.5 * k_s * u_t * u_t -
+         adhesion_force(law, g.R_eff) * g.delta;
 }
 
 }  // namespace tinydem

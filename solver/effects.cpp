@@ -3,7 +3,7 @@
 namespace tinydem {
 
 namespace {
-const char* const kNames[kEffectCount] = {"rotation", "sliding", "rolling", "twisting", "drag", "mesh"};
+const char* const kNames[kEffectCount] = {"rotation", "sliding", "rolling", "twisting", "drag", "mesh", "cohesion"};
 }
 
 unsigned effect_from_name(const std::string& name) {

@@ -58,6 +58,10 @@ double floored_damping_ratio(double restitution) {
   return 0.5 * (lo + hi);
 }
 
+double adhesion_work(const Material& a, const Material& b) {
+  return 2 * std::sqrt(a.surface_energy * b.surface_energy);
+}
+
 double damping_ratio(const Material& m) {
   return m.normal_force == NormalForce::Floored ? floored_damping_ratio(m.restitution) : damping_ratio(m.restitution);
 }
@@ -74,6 +78,7 @@ ContactLaw make_contact_law(const Material& particle, const Material& other) {
   law.mu_r = particle.rolling_friction;
   law.mu_t = particle.twisting_friction;
   if (particle.normal_force == NormalForce::Floored) law.F_n_min = 0;
+  law.adhesion = 2 * M_PI * adhesion_work(particle, other);
   return law;
 }
 

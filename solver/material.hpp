@@ -20,6 +20,7 @@ struct Material {
   double rolling_friction = 0.1;   // mu_r
   double twisting_friction = 0.2;  // mu_t
   double viscosity = 0.0;     // eta of the surrounding fluid, Pa s (Stokes drag)
+  double surface_energy = 0.0;  // gamma, J/m^2: DMT adhesion with the effect cohesion (section 5.3)
   NormalForce normal_force = NormalForce::Signed;
 
   double shear_modulus() const { return young / (2 * (1 + poisson)); }
@@ -36,6 +37,9 @@ double damping_ratio(double restitution);
 // damping ratio beta (docs/physics.md section 4.3): the contact ends where
 // the force vanishes, before the overlap does.
 double floored_restitution(double beta);
+// The work of adhesion of two surfaces, w = 2 sqrt(gamma_1 gamma_2): 2 gamma
+// for one material against itself (Dupre), none if either has none.
+double adhesion_work(const Material& a, const Material& b);
 // Its inverse: the beta for which floored_restitution(beta) = e_n; 0 for e_n = 1.
 double floored_damping_ratio(double restitution);
 // The damping ratio a material's restitution and normal force call for.
@@ -53,6 +57,8 @@ struct ContactLaw {
   double mu_s = 0, mu_r = 0, mu_t = 0;
   // The least normal force: -infinity keeps it signed, 0 floors it (NormalForce).
   double F_n_min = -std::numeric_limits<double>::infinity();
+  // 2 pi w: the DMT pull 2 pi w R* of the effect cohesion (section 5.3).
+  double adhesion = 0;
 };
 
 // Particle material against another body. Friction and restitution come from
