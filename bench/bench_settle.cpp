@@ -1,6 +1,9 @@
-// The settling benchmark (docs/performance.md): 5 mm spheres at rest on a
-// loose simple cubic lattice (12 mm spacing) in a closed box of six walls,
-// settling into columns, then resting; about one contact per sphere.
+// The settling benchmark (docs/performance.md): 5 mm spheres on a loose
+// simple cubic lattice (12 mm spacing) in a closed box of six walls, each
+// given a small random horizontal velocity (up to 2.5 cm/s, from a seed) so
+// that the columns the lattice would fall into collapse into a bed of about
+// 2.5 contacts per sphere; or (--from) a poured bed from a CSV frame.
+// Settling phase, then bed phase.
 //   bench_settle [nx ny nz] [steps] [options]
 //     --effects LIST    comma-separated effects (default rotation,sliding,rolling,mesh;
 //                       "all" = every effect, drag with water's viscosity)
@@ -9,16 +12,22 @@
 //     --plain           the straightforward per-pair and per-particle loops (WorldConfig::batched = false)
 //     --no-orientation  do not track the spheres' orientations (WorldConfig::orientation = false), as
 //                       LIGGGHTS' fix nve/sphere does not
-//     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the lattice)
-//                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
+//     --seed N          the seed of the horizontal velocities (default 1)
+//     --at-rest         no velocities: the spheres fall as columns, one contact each (a degenerate bed)
+//     --from CSV LX LY LZ  the particles of a tinydem CSV frame (x, R, v, w; a poured bed,
+//                       bench/pour_bed.sh) in a box of walls from 0 to LX, LY, LZ instead of the lattice
+//     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the particles
+//                       with their velocities) for the LIGGGHTS twin (bench/liggghts/settle.in),
+//                       then run as usual
 //   SKIN=METRES       environment: the neighbour-list skin (default 1/4 of the smallest radius)
 // Prints one line of key value pairs: particles, threads, million
 // particle-steps per second of the settling and bed phases, rebuilds
-// (settling+bed), pairs, contacts, the peak resident set (bytes, getrusage),
+// (settling+bed), pairs (candidates in the neighbour list), contacts (touching
+// pairs and wall touches, at the end), the peak resident set (bytes, getrusage),
 // the heap and the solver's memory by part (World::memory()), a hash of the
 // final state (x, v, w, q bits), which is equal between runs exactly when the
 // results are, and one of the motion alone (x, v, w: equal with and without
-// --no-orientation).
+// --no-orientation), then touching (pairs in contact) and walls (wall touches).
 #include <omp.h>
 #include <malloc.h>
 #include <sys/resource.h>
@@ -47,7 +56,7 @@ Element rect(const Vec3& v0, const Vec3& v1, const Vec3& v3) {
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "bench_settle: %s\nusage: bench_settle [nx ny nz] [steps] [--effects LIST] [--poly RMIN RMAX] "
-                       "[--dt S] [--plain] [--no-orientation] [--liggghts DIR]\n", why);
+                       "[--dt S] [--seed N] [--at-rest] [--from CSV LX LY LZ] [--plain] [--no-orientation] [--liggghts DIR]\n", why);
   std::exit(2);
 }
 
@@ -91,7 +100,54 @@ void write_stl(const std::string& path, const Mesh& mesh) {
   std::fclose(f);
 }
 
-// LIGGGHTS read_data, atom_style granular: id type diameter density x y z.
+// The horizontal velocity of sphere `index`: speed uniform in [0, 2.5 cm/s],
+// direction uniform, from splitmix64 of (seed, index): the same in every run
+// and in the LIGGGHTS data file.
+std::uint64_t splitmix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+Vec3 jitter_of(std::size_t index, std::uint64_t seed) {
+  const std::uint64_t a = splitmix(seed * 0x100000001b3ull + 2 * index), b = splitmix(seed * 0x100000001b3ull + 2 * index + 1);
+  const double u = double(a >> 11) * 0x1.0p-53, phi = 2 * M_PI * (double(b >> 11) * 0x1.0p-53);
+  const double speed = 0.025 * u;
+  return {speed * std::cos(phi), speed * std::sin(phi), 0};
+}
+
+struct Row {
+  Vec3 x, v, w;
+  double R = 0;
+};
+
+// A tinydem CSV frame (id,x,y,z,R,vx,vy,vz,q0..q3,wx,wy,wz[,species]): its rows.
+std::vector<Row> read_frame(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) usage(("cannot read " + path).c_str());
+  std::vector<Row> rows;
+  char line[1024];
+  if (!std::fgets(line, sizeof line, f) || std::strncmp(line, "id,x,y,z,R,vx,vy,vz", 19) != 0)
+    usage((path + ": expected a tinydem CSV frame (header id,x,y,z,R,vx,vy,vz,...)").c_str());
+  while (std::fgets(line, sizeof line, f)) {
+    double c[15];
+    int n = 0;
+    char* at = line;
+    for (; n < 15; ++n) {
+      char* end = nullptr;
+      c[n] = std::strtod(at, &end);
+      if (end == at) break;
+      at = *end == ',' ? end + 1 : end;
+    }
+    if (n < 15) usage((path + ": a row with fewer than 15 numbers").c_str());
+    rows.push_back({{c[1], c[2], c[3]}, {c[5], c[6], c[7]}, {c[12], c[13], c[14]}, c[4]});
+  }
+  std::fclose(f);
+  return rows;
+}
+
+// LIGGGHTS read_data, atom_style granular: Atoms (id type diameter density x y z)
+// and Velocities (id vx vy vz omegax omegay omegaz).
 void write_atoms(const std::string& path, const Particles& p, const Box& domain, double density) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) usage(("cannot write " + path).c_str());
@@ -101,6 +157,10 @@ void write_atoms(const std::string& path, const Particles& p, const Box& domain,
   for (std::size_t i = 0; i < p.size(); ++i)
     std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", i + 1, 2 * p.R[i], density, p.x[i].x, p.x[i].y,
                  p.x[i].z);
+  std::fprintf(f, "\nVelocities\n\n");
+  for (std::size_t i = 0; i < p.size(); ++i)
+    std::fprintf(f, "%zu %.17g %.17g %.17g %.17g %.17g %.17g\n", i + 1, p.v[i].x, p.v[i].y, p.v[i].z, p.w[i].x,
+                 p.w[i].y, p.w[i].z);
   std::fclose(f);
 }
 
@@ -113,7 +173,10 @@ int main(int argc, char** argv) {
   double r_min = 0.005, r_max = 0.005;
   bool batched = true, orientation = true;
   double dt = 1.5e-4;
-  std::string liggghts_dir;
+  std::string liggghts_dir, from;
+  std::uint64_t seed = 1;
+  bool at_rest = false;
+  Vec3 box;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--effects" && a + 1 < argc) {
@@ -125,6 +188,15 @@ int main(int argc, char** argv) {
     } else if (arg == "--dt" && a + 1 < argc) {
       dt = std::atof(argv[++a]);
       if (!(dt > 0)) usage("--dt needs a positive step");
+    } else if (arg == "--seed" && a + 1 < argc) {
+      seed = std::strtoull(argv[++a], nullptr, 10);
+    } else if (arg == "--at-rest") {
+      at_rest = true;
+    } else if (arg == "--from" && a + 4 < argc) {
+      from = argv[++a];
+      box = {std::atof(argv[a + 1]), std::atof(argv[a + 2]), std::atof(argv[a + 3])};
+      a += 3;
+      if (!(box.x > 0 && box.y > 0 && box.z > 0)) usage("--from needs a positive box LX LY LZ");
     } else if (arg == "--plain") {
       batched = false;
     } else if (arg == "--no-orientation") {
@@ -144,6 +216,13 @@ int main(int argc, char** argv) {
   if (nx < 1 || ny < 1 || nz < 1 || steps < 1) usage("nx, ny, nz and steps must be positive");
 
   const double spacing = r_max == r_min ? 0.012 : 2.1 * r_max;  // 12 mm for the default 5 mm spheres
+  std::vector<Row> rows;
+  if (!from.empty()) {
+    rows = read_frame(from);
+    if (rows.empty()) usage((from + ": no particles").c_str());
+    r_min = r_max = rows[0].R;
+    for (const Row& r : rows) r_min = std::min(r_min, r.R), r_max = std::max(r_max, r.R);
+  }
   WorldConfig c;
   c.material.density = 1000;
   c.material.young = 1e6;
@@ -160,7 +239,7 @@ int main(int argc, char** argv) {
   c.batched = batched;
   c.orientation = orientation;
   if (const char* skin = std::getenv("SKIN")) c.skin = std::atof(skin);
-  const Vec3 hi{nx * spacing, ny * spacing, nz * spacing * 1.05};
+  const Vec3 hi = from.empty() ? Vec3{nx * spacing, ny * spacing, nz * spacing * 1.05} : box;
   c.domain = {{-0.01, -0.01, -0.01}, hi + Vec3{0.01, 0.01, 0.01}};
   Mesh mesh;
   mesh.groups.push_back({});
@@ -173,11 +252,15 @@ int main(int argc, char** argv) {
   mesh.elements.push_back(rect({0, hi.y, 0}, {hi.x, hi.y, 0}, {0, hi.y, hi.z}));
   World w(c, mesh);
   std::size_t index = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
-                       radius_of(index++, r_min, r_max));
+  if (!from.empty()) {
+    for (const Row& r : rows) w.add_particle(r.x, r.R, r.v, r.w);
+  } else {
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i, ++index)
+          w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
+                         radius_of(index, r_min, r_max), at_rest ? Vec3{} : jitter_of(index, seed));
+  }
   w.prepare();  // the first list build (and the skin) before the clock starts
   if (!liggghts_dir.empty()) {
     write_stl(liggghts_dir + "/box.stl", mesh);
@@ -200,15 +283,17 @@ int main(int argc, char** argv) {
   const double t_bed = time(steps);
   const Energies rested = w.energies();
   const World::Memory mem = w.memory();
+  std::size_t touching = 0, wall_touching = 0;  // contacts between particles, and with the walls
+  for (const ContactReport& r : w.contacts()) ++(r.id_j >= 0 ? touching : wall_touching);
   rusage usage_now{};
   getrusage(RUSAGE_SELF, &usage_now);
   std::printf("particles %.0f threads %d settle %.3f bed %.3f rebuilds %lld+%lld pairs %zu contacts %zu "
-              "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx motion %016llx\n",
+              "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx motion %016llx touching %zu walls %zu\n",
               n, omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
               (long long)rebuilds_settle, (long long)(w.rebuilds() - rebuilds_settle), w.pair_count(),
               rested.contacts, w.removed(), rested.kinetic + rested.rotational, usage_now.ru_maxrss * 1024L,
               std::size_t(mallinfo2().uordblks + mallinfo2().hblkhd), mem.total(), mem.particles, mem.pair_lists,
               mem.springs, mem.bins, mem.blocks, mem.rebuild_scratch, (unsigned long long)state_hash(w.particles()),
-              (unsigned long long)state_hash(w.particles(), false));
+              (unsigned long long)state_hash(w.particles(), false), touching, wall_touching);
   return 0;
 }

@@ -213,7 +213,7 @@ int run(const RunArgs& a) {
 
   // Every check that can refuse the run comes before anything is written
   // (the output directory is created last): a refused run leaves nothing.
-  Simulation sim(scene);
+  Simulation sim(scene, orientation_needed(scene, {!a.no_render, a.vtk}));
   refuse_tunnelling_step(sim);
   check_scene_mesh(sim);
   RunDirectory dir(out);  // refuses a file in the way, or a directory another run is writing

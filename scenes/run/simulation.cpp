@@ -159,7 +159,27 @@ void check_intervals(const Scene& s, double dt) {
 
 }  // namespace
 
-Simulation::Simulation(const Scene& scene) : scene_(scene) {
+// q feeds back into nothing (the particles are spheres), and tracking it
+// costs 5-20% of a step: a run tracks it only when what it makes shows or
+// reads it.
+//  - pictures: the checker and beachball patterns turn with q; plain spheres
+//    (render.pattern = "plain") look the same whatever q is, whatever they
+//    are coloured by, and the run's render.toml keeps a redraw plain;
+//  - a run without pictures (--no-render) leaves its CSV frames to be drawn
+//    later (tinydem render, with the default pattern: no render.toml) or
+//    read by other tools: they get q;
+//  - VTK frames write q as their "orientation" array (ParaView's glyphs);
+//  - measures and probes read positions, velocities, spins, species and
+//    wall forces, never q; the restart file keeps q as it is, and a resumed
+//    run, with the same picture flags, decides the same way.
+// Without it the CSV frames hold each particle's orientation as set (the
+// scene's, or the identity for spawned ones).
+bool orientation_needed(const Scene& scene, const RunOutputs& outputs) {
+  if (outputs.vtk || !outputs.pictures) return true;
+  return scene.render.pattern != "plain";
+}
+
+Simulation::Simulation(const Scene& scene, bool track_orientation) : scene_(scene) {
   estimates_ = estimate_steps(scene_);
   check_frames(scene_, estimates_);
   // Frames at the times the scene asks for: a whole number of steps per
@@ -178,9 +198,11 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   c.dt = estimates_.dt;
   c.effects = scene_.effects;
   c.domain = scene_.domain;
+  c.periodic = scene_.periodic;
   c.skin = scene_.skin;
   c.radius_min = estimates_.r_min;
   c.radius_max = estimates_.r_max;
+  c.orientation = track_orientation;
   world_ = std::make_unique<World>(c, scene_.mesh);
   for (const ParticleRow& p : scene_.particles) {
     const std::uint32_t id = world_->add_particle(p.x, p.R, p.v, p.w, p.q);

@@ -53,9 +53,21 @@ struct StepEstimates {
   std::vector<std::string> warnings;
 };
 
+// What a run makes of its particles beyond the CSV frames (tinydem run's flags).
+struct RunOutputs {
+  bool pictures = true;  // frame%06d.png (no --no-render)
+  bool vtk = false;      // --vtk: particles%06d.vtp
+};
+
+// Whether a run of the scene must track the spheres' orientations
+// (WorldConfig::orientation): only when something it makes shows or reads them.
+bool orientation_needed(const Scene& scene, const RunOutputs& outputs);
+
 class Simulation {
  public:
-  explicit Simulation(const Scene& scene);
+  // track_orientation: WorldConfig::orientation (orientation_needed says when
+  // a run needs it); off, x, v and w are bit for bit the same and each q stays as set.
+  explicit Simulation(const Scene& scene, bool track_orientation = true);
 
   const Scene& scene() const { return scene_; }
   World& world() { return *world_; }
