@@ -212,3 +212,53 @@ TEST_CASE("the scene keys of cohesion: material.surface_energy and the effect co
   const std::string bad = tinydem_test::input_error([&] { read_scene(path, {"material.surface_energy=-1"}); });
   tinydem_test::check_message(bad, {"material.surface_energy"});
 }
+
+// Periodic boundaries and cohesion together: a sticky bed flowing through
+// the faces of a cell periodic in x and y, on a floor that spans them.
+TEST_CASE("a periodic cohesive bed: the same bits on 1 and 2 threads, the plain path and after a restore",
+          "[cohesion][periodic][batched]") {
+  auto bed = [](bool batched) {
+    WorldConfig c = test_config(sticky(0.2, 0.5, 0.4), 5e-6, kAllEffects | kCohesion);
+    c.gravity = {2.0, 1.0, -9.81};
+    c.block_size = 32;
+    c.parallel_min = 0;
+    c.sort_interval = 200;
+    c.batched = batched;
+    c.domain = {{-0.03, -0.02, -0.01}, {0.03, 0.02, 0.1}};
+    c.periodic = kPeriodicX | kPeriodicY;
+    Mesh floor;
+    floor.groups.push_back({});
+    floor.elements.push_back(rectangle({-0.05, -0.04, 0}, {0.05, -0.04, 0}, {-0.05, 0.04, 0}));
+    World w(c, floor);
+    add_random_particles(w, 300, {{-0.03, -0.02, 0.0}, {0.03, 0.02, 0.015}}, 0.0015, 0.003, 0.5);
+    return w;
+  };
+  auto run = [&](int threads, bool batched, bool restore) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    World w = bed(batched);
+    w.steps(800);
+    if (restore) {
+      World fresh = bed(batched);
+      fresh.restore(w.state());
+      w = fresh;
+    }
+    w.steps(1200);
+    omp_set_num_threads(before);
+    return w;
+  };
+  const World one = run(1, true, false), two = run(2, true, false), plain = run(1, false, false),
+              restored = run(2, true, true);
+  REQUIRE(one.particles().size() == 300);
+  REQUIRE((one.config().effects & kCohesion) != 0);
+  REQUIRE(one.energies().contacts > 10);
+  std::size_t crossed = 0;  // some particle has wrapped through a face
+  for (const Vec3& x : one.particles().x) crossed += x.x < -0.02 || x.y < -0.015;
+  CHECK(crossed > 0);
+  for (const World* o : {&two, &plain, &restored}) {
+    CHECK(same_bits(one.particles().x, o->particles().x));
+    CHECK(same_bits(one.particles().v, o->particles().v));
+    CHECK(same_bits(one.particles().w, o->particles().w));
+    CHECK(same_bits(one.particles().id, o->particles().id));
+  }
+}

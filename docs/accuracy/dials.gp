@@ -16,4 +16,4 @@ set arrow from 512, graph 0 to 512, graph 1 nohead dashtype 2 linewidth 2 lineco
 set label 'default block size' at 512, graph 0.9 left offset 0.5, 0 textcolor rgb 'gray30' front
 plot 'dials.csv' using (strcol("dial") eq 'sort_interval' ? column("value") : NaN):"cpu_s" with linespoints pointtype 4 title 'sort interval', \
      'dials.csv' using (strcol("dial") eq 'block_size' ? column("value") : NaN):"cpu_s" with linespoints pointtype 8 title 'block size', \
-     0.282727 with lines dashtype 3 linecolor rgb 'gray40' title 'defaults (sort 1000, block 512), 1 thread'
+     0.319098 with lines dashtype 3 linecolor rgb 'gray40' title 'defaults (sort 1000, block 512), 1 thread'

@@ -12,7 +12,7 @@ set key inside top left box
 set xrange [0:*]
 set yrange [0:*]
 set samples 400
-W(D) = D > 0.0067500000000000008 ? 2818.0900645138245 * (D - 0.0067500000000000008)**2.5 : 1/0
+W(D) = D > 0.0067500000000000008 ? 2819.3415934231311 * (D - 0.0067500000000000008)**2.5 : 1/0
 set arrow from 24, graph 0 to 24, graph 1 nohead dashtype 2 linewidth 2 linecolor rgb 'gray40' front
 set label 'default orifice of funnel.toml' at 24, graph 0.97 left offset 0.5, 0 textcolor rgb 'gray30' front
 plot 'scenes_orifice.csv' using (1000*$1):(1000*$3) with points pointtype 7 pointsize 1.5 title 'measured (rate over 20-80% of the discharge)', \

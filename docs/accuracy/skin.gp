@@ -18,4 +18,4 @@ set arrow from 0.25, graph 0 to 0.25, graph 1 nohead dashtype 2 linewidth 2 line
 set label 'default skin' at 0.25, graph 0.97 left offset 0.5, 0 textcolor rgb 'gray30' front
 plot 'skin.csv' using (column("skin_over_rmin") > 0 ? column("skin_over_rmin") : NaN):"cpu_s" with linespoints pointtype 7 title 'CPU time', \
      '' using (column("skin_over_rmin") > 0 ? column("skin_over_rmin") : NaN):"rebuilds" axes x1y2 with linespoints pointtype 5 title 'rebuilds (right axis)', \
-     0.603251 with lines dashtype 3 linewidth 2 title 'rebuild every step'
+     0.638037 with lines dashtype 3 linewidth 2 title 'rebuild every step'

@@ -57,6 +57,8 @@ struct PairLoop {
   const std::uint32_t *start, *other, *deferred_of;
   Vec3 *deferred_F, *deferred_T;
   const PairImages& images;
+  Vec3 *u_s, *u_r;  // the springs, of the effects on
+  double* u_t;
 };
 
 // The touching pairs of rows [cursor.i, hi) into batch, from pair cursor.k
@@ -79,8 +81,10 @@ template <class EffectSet, bool kPeriodic>
       Vec3 d = x_i - a.x[j];
       if constexpr (kPeriodic) d += a.images.shift[image[k]];
       const double reach = R_i + a.R[j], dist2 = norm2(d);
-      if (dist2 >= reach * reach) {  // within the skin, not touching
-        pairs.erase_history(k);
+      if (dist2 >= reach * reach) {  // within the skin, not touching: its springs erased
+        if constexpr (EffectSet::sliding) a.u_s[k] = {};
+        if constexpr (EffectSet::rolling) a.u_r[k] = {};
+        if constexpr (EffectSet::twisting) a.u_t[k] = 0;
         if (s != kNoIndex) {
           a.deferred_F[s] = {};
           if constexpr (EffectSet::rotation) a.deferred_T[s] = {};
@@ -161,6 +165,9 @@ void FastPath::step(World& w) {
   const std::uint32_t* const deferred_of = m.deferred_of.data();
   Vec3* const deferred_F = m.deferred_F.data();
   Vec3* const deferred_T = m.deferred_T.data();
+  Vec3* const u_s = pairs.u_s.data();
+  Vec3* const u_r = pairs.u_r.data();
+  double* const u_t = pairs.u_t.data();
   const PairImages& images = w.images_;
 
   BlockQueue& queue = m.block_queue;
@@ -203,9 +210,9 @@ void FastPath::step(World& w) {
             deferred_F[s] = F;
             if constexpr (EffectSet::rotation) deferred_T[s] = batch.T_j.get(l);
           }
-          if constexpr (EffectSet::sliding) pairs.u_s[k] = batch.u_s.get(l);
-          if constexpr (EffectSet::rolling) pairs.u_r[k] = batch.u_r.get(l);
-          if constexpr (EffectSet::twisting) pairs.u_t[k] = batch.u_t[l];
+          if constexpr (EffectSet::sliding) u_s[k] = batch.u_s.get(l);
+          if constexpr (EffectSet::rolling) u_r[k] = batch.u_r.get(l);
+          if constexpr (EffectSet::twisting) u_t[k] = batch.u_t[l];
         }
         batch.count = 0;
       };
@@ -213,7 +220,7 @@ void FastPath::step(World& w) {
       // and says whether it stopped because the batch was full. Periodic
       // or not is decided once per batch, never per pair.
       PairCursor cursor{lo, start[lo], m.first_cross_pair[b]};
-      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images};
+      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images, u_s, u_r, u_t};
       for (;;) {
         const bool full = images.axes ? collect_touching<EffectSet, true>(loop, hi, pairs, cursor, batch)
                                       : collect_touching<EffectSet, false>(loop, hi, pairs, cursor, batch);
