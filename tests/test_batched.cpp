@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 
+#include "same_bits.hpp"
 #include "solver/fast/integrator_lanes.hpp"
 #include "world_fixtures.hpp"
 
@@ -41,10 +42,7 @@ World box_fill(unsigned effects, bool batched, bool orientation = true, int para
   return w;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using tinydem::test::same_bits;
 
 bool same_state(const World& a, const World& b) {
   const Particles &p = a.particles(), &q = b.particles();

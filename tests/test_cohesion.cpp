@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 
+#include "same_bits.hpp"
 #include "child_process.hpp"
 #include "input_errors.hpp"
 #include "scenes/scene_file/scene.hpp"
@@ -21,10 +22,7 @@ using namespace tinydem::test;
 
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
+using tinydem::test::same_bits;
 
 Material sticky(double gamma, double restitution = 0.5, double mu_s = 0.3) {
   Material m = test_material(restitution, mu_s);

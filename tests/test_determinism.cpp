@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "same_bits.hpp"
 #include "world_fixtures.hpp"
 
 using namespace tinydem;
@@ -31,10 +32,7 @@ World box_fill(double skin) {
   return w;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using tinydem::test::same_bits;
 
 bool same_state(const World& a, const World& b) {
   const Particles &p = a.particles(), &q = b.particles();

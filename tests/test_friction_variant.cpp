@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 
+#include "same_bits.hpp"
 #include "child_process.hpp"
 #include "input_errors.hpp"
 #include "scenes/scene_file/scene.hpp"
@@ -98,10 +99,7 @@ Bounce bounce(const Material& m, double R, double v_n, double v_t, unsigned effe
   return b;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using tinydem::test::same_bits;
 
 }  // namespace
 

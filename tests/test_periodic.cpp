@@ -11,6 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "same_bits.hpp"
 #include "world_fixtures.hpp"
 
 using namespace tinydem;
@@ -18,10 +19,7 @@ using namespace tinydem::test;
 
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using tinydem::test::same_bits;
 
 bool same_state(const World& a, const World& b) {
   const Particles &p = a.particles(), &q = b.particles();

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "same_bits.hpp"
 #include "world_fixtures.hpp"
 
 using namespace tinydem;
@@ -22,10 +23,7 @@ World box_world() {
   return w;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using tinydem::test::same_bits;
 
 }  // namespace
 
