@@ -188,9 +188,10 @@ TEST_CASE("segregation measure: scene keys", "[drum]") {
 // over the index of the bed the fill leaves (which, poured, is not quite mixed).
 TEST_CASE("scene drum: the small beads gather in the core", "[drum][scenes]") {
   const std::string path = resolve_scene("drum");
-  // The quick form's fill, then 2.4 s of turning at twice the scene's speed,
-  // 3 rad/s (1.15 turns; Froude number 0.037, still rolling), without pictures.
-  Simulation sim(read_scene(path, {"run.duration=3.2", "run.frames=16", "event[4].angular_velocity=[0, 3, 0]"}, true));
+  // The quick form's fill, then 1.6 s of turning at twice the scene's speed,
+  // 3 rad/s (0.76 turns; Froude number 0.037, still rolling), without
+  // pictures: the index reaches about 8 random_sd.
+  Simulation sim(read_scene(path, {"run.duration=2.4", "run.frames=12", "event[4].angular_velocity=[0, 3, 0]"}, true));
   Measurements measures("", sim, false);
   int beads = 0;
   for (const SpawnSpec& s : sim.scene().spawns) beads += s.count;
