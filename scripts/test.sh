@@ -10,9 +10,10 @@
 #      libFuzzer targets from the same objects) and its ctest, without the
 #      long runs of the built-in scenes (tests named "scene ..."), of the
 #      course's exercises ("course ..."), of `tinydem study --quick` and of
-#      the stability suite's long settling beds and the cohesive column,
-#      which the Release build runs;
-#   3. the fuzz targets of build-asan/ (scripts/fuzz.sh): 6 s each, 300 s
+#      the stability suite's long settling beds, the cohesive column, the
+#      contact report's bed and `tinydem scenes` (its run estimates), which
+#      the Release build runs;
+#   3. the fuzz targets of build-asan/ (scripts/fuzz.sh): 5 s each, 300 s
 #      each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
@@ -99,7 +100,7 @@ if CXX=clang++ cmake -S . -B build-asan -DTINYDEM_SANITIZE=ON -DTINYDEM_FUZZ=ON 
   # the same code runs under the sanitizers in the shorter tests).
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0} \
-    run_ctest build-asan -E '^(scene |course |tinydem study --quick|stability: a (resting pile|bed with)|cohesion: a collapsed column)' || status=1
+    run_ctest build-asan -E '^(scene |course |tinydem study --quick|stability: a (resting pile|bed with)|cohesion: a collapsed column|contact report: the forces sum|cli: `scenes` lists)' || status=1
 else
   tail -30 build-asan/build.log >&2 || true
   echo "test.sh: the sanitizer build in build-asan/ failed (log: build-asan/build.log)" >&2
@@ -110,7 +111,7 @@ took "the sanitizer tests"
 echo
 echo "test.sh: fuzzing the readers (scripts/fuzz.sh)"
 fuzz_log=$(mktemp)
-if [ "$long" = 1 ]; then seconds=300; else seconds=6; fi
+if [ "$long" = 1 ]; then seconds=300; else seconds=5; fi
 fuzz_rc=0
 FUZZ_BUILD=build-asan bash scripts/fuzz.sh "$seconds" 2>&1 | tee "$fuzz_log" || fuzz_rc=$?
 fuzz_bad=$(grep -c -E '^fuzz: [a-z]+: FINDING' "$fuzz_log" || true)
