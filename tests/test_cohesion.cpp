@@ -3,13 +3,11 @@
 // force against the closed form, the pull-off against a sphere hanging
 // under a plate, the energy of an elastic collision, and the bits.
 #include <catch2/catch.hpp>
-#include <omp.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-#include "same_bits.hpp"
 #include "child_process.hpp"
 #include "input_errors.hpp"
 #include "scenes/scene_file/scene.hpp"
@@ -21,8 +19,6 @@ using namespace tinydem;
 using namespace tinydem::test;
 
 namespace {
-
-using tinydem::test::same_bits;
 
 Material sticky(double gamma, double restitution = 0.5, double mu_s = 0.3) {
   Material m = test_material(restitution, mu_s);
@@ -139,7 +135,7 @@ TEST_CASE("cohesion: an elastic collision keeps its energy, the adhesion's well 
 }
 
 TEST_CASE("cohesion: the same bits on 1 and 2 threads, on the plain path and after a restore", "[cohesion][batched]") {
-  auto run = [](int threads, bool batched, bool restore = false) {
+  auto box = [](bool batched) {
     WorldConfig c = test_config(sticky(0.05, 0.5, 0.4), 5e-6, kAllEffects | kCohesion);
     c.wall.surface_energy = 0.02;
     c.gravity = {0, 0, -9.81};
@@ -148,28 +144,15 @@ TEST_CASE("cohesion: the same bits on 1 and 2 threads, on the plain path and aft
     c.sort_interval = 200;
     c.batched = batched;
     c.domain = {{-0.1, -0.1, -0.01}, {0.1, 0.1, 0.3}};
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
     World w(c, open_box({-0.03, -0.03, 0}, {0.03, 0.03, 0.2}));
     add_random_particles(w, 300, {{-0.03, -0.03, 0.0}, {0.03, 0.03, 0.06}}, 0.002, 0.005, 2.0);
-    w.steps(500);
-    if (restore) {
-      World fresh(c, open_box({-0.03, -0.03, 0}, {0.03, 0.03, 0.2}));
-      fresh.restore(w.state());
-      w = fresh;
-    }
-    w.steps(500);
-    omp_set_num_threads(before);
     return w;
   };
-  const World one = run(1, true), two = run(2, true), plain = run(1, false), restored = run(2, true, true);
+  auto run = [&](int threads, bool batched, bool restore) { return run_in_two_parts(box, threads, batched, restore, 500, 500); };
+  const World one = run(1, true, false), two = run(2, true, false), plain = run(1, false, false),
+              restored = run(2, true, true);
   REQUIRE(one.energies().contacts > 10);
-  for (const World* o : {&two, &plain, &restored}) {
-    CHECK(same_bits(one.particles().x, o->particles().x));
-    CHECK(same_bits(one.particles().v, o->particles().v));
-    CHECK(same_bits(one.particles().w, o->particles().w));
-    CHECK(same_bits(one.particles().id, o->particles().id));
-  }
+  for (const World* o : {&two, &plain, &restored}) CHECK(same_motion(one, *o));
 }
 
 // A column of beads collapses on a plate: with adhesion it keeps more of
@@ -231,20 +214,7 @@ TEST_CASE("a periodic cohesive bed: the same bits on 1 and 2 threads, the plain 
     add_random_particles(w, 300, {{-0.03, -0.02, 0.0}, {0.03, 0.02, 0.015}}, 0.0015, 0.003, 0.5);
     return w;
   };
-  auto run = [&](int threads, bool batched, bool restore) {
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    World w = bed(batched);
-    w.steps(800);
-    if (restore) {
-      World fresh = bed(batched);
-      fresh.restore(w.state());
-      w = fresh;
-    }
-    w.steps(1200);
-    omp_set_num_threads(before);
-    return w;
-  };
+  auto run = [&](int threads, bool batched, bool restore) { return run_in_two_parts(bed, threads, batched, restore, 800, 1200); };
   const World one = run(1, true, false), two = run(2, true, false), plain = run(1, false, false),
               restored = run(2, true, true);
   REQUIRE(one.particles().size() == 300);
@@ -253,10 +223,5 @@ TEST_CASE("a periodic cohesive bed: the same bits on 1 and 2 threads, the plain 
   std::size_t crossed = 0;  // some particle has wrapped through a face
   for (const Vec3& x : one.particles().x) crossed += x.x < -0.02 || x.y < -0.015;
   CHECK(crossed > 0);
-  for (const World* o : {&two, &plain, &restored}) {
-    CHECK(same_bits(one.particles().x, o->particles().x));
-    CHECK(same_bits(one.particles().v, o->particles().v));
-    CHECK(same_bits(one.particles().w, o->particles().w));
-    CHECK(same_bits(one.particles().id, o->particles().id));
-  }
+  for (const World* o : {&two, &plain, &restored}) CHECK(same_motion(one, *o));
 }

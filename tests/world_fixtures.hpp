@@ -3,6 +3,9 @@
 #include <limits>
 #include <random>
 
+#include <omp.h>
+
+#include "same_bits.hpp"
 #include "solver/world.hpp"
 
 namespace tinydem::test {
@@ -68,6 +71,31 @@ inline void add_random_particles(World& w, int n, const Box& box, double r_min, 
     w.add_particle(x, R, v, om);
     ++placed;
   }
+}
+
+// A world made by make(batched), run `first` steps on `threads` threads,
+// then (restore: in a world made anew and restored from its state) `second`
+// more: the runs the thread-count, plain-path and resume checks compare.
+template <class Make>
+World run_in_two_parts(Make make, int threads, bool batched, bool restore, int first, int second) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  World w = make(batched);
+  w.steps(first);
+  if (restore) {
+    World fresh = make(batched);
+    fresh.restore(w.state());
+    w = fresh;
+  }
+  w.steps(second);
+  omp_set_num_threads(before);
+  return w;
+}
+
+// Positions, velocities, spins and ids the same bit for bit.
+inline bool same_motion(const World& a, const World& b) {
+  const Particles &p = a.particles(), &q = b.particles();
+  return same_bits(p.x, q.x) && same_bits(p.v, q.v) && same_bits(p.w, q.w) && same_bits(p.id, q.id);
 }
 
 }  // namespace tinydem::test
