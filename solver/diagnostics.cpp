@@ -37,7 +37,7 @@ Energies World::energies() const {
       const std::uint32_t j = pairs_.other[k];
       ContactGeometry g;
       if (!pair_geometry(i, k, j, g)) continue;
-      e.elastic += contact_elastic_energy(g, particle_law_, spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
+      e.elastic += contact_elastic_energy(g, law_between(i, j), spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(particles_.R[i], particles_.R[j]));
       ++e.contacts;
     }
@@ -56,7 +56,7 @@ Energies World::energies() const {
       resolve_ghost_touches(touch.data(), int(touch.size()), mesh_, 1e-9 * particles_.R[i]);
       for (MeshTouch& t : touch) {
         if (t.covered_by >= 0) continue;
-        e.elastic += contact_elastic_energy(t.g, wall_law_, spring(mesh_pairs_.u_s, t.k), spring(mesh_pairs_.u_r, t.k),
+        e.elastic += contact_elastic_energy(t.g, wall_law_of(i, t.e), spring(mesh_pairs_.u_s, t.k), spring(mesh_pairs_.u_r, t.k),
                                             spring(mesh_pairs_.u_t, t.k));
         e.max_overlap_ratio = std::max(e.max_overlap_ratio, t.g.delta / particles_.R[i]);
         ++e.contacts;
@@ -97,7 +97,7 @@ std::vector<ContactReport> World::contacts() const {
         if constexpr (EffectSet::sliding) springs.u_s = &u_s;
         if constexpr (EffectSet::rolling) springs.u_r = &u_r;
         if constexpr (EffectSet::twisting) springs.u_t = &u_t;
-        const ContactResult r = contact_force<EffectSet>(g, particle_law_, p.v[i] - p.v[j], p.w[i], p.w[j], config_.dt, springs);
+        const ContactResult r = contact_force<EffectSet>(g, law_between(i, j), p.v[i] - p.v[j], p.w[i], p.w[j], config_.dt, springs);
         report(i, p.id[j], -1, g, r.F);
       }
     if constexpr (EffectSet::mesh) {
@@ -112,7 +112,7 @@ std::vector<ContactReport> World::contacts() const {
           if constexpr (EffectSet::sliding) springs.u_s = &u_s;
           if constexpr (EffectSet::rolling) springs.u_r = &u_r;
           if constexpr (EffectSet::twisting) springs.u_t = &u_t;
-          const ContactResult r = contact_force<EffectSet>(t.g, wall_law_, p.v[i] - surface_velocity(group, t.c), p.w[i],
+          const ContactResult r = contact_force<EffectSet>(t.g, wall_law_of(i, t.e), p.v[i] - surface_velocity(group, t.c), p.w[i],
                                                            group.angular_velocity, config_.dt, springs);
           report(i, -1, t.e, t.g, r.F);
         });

@@ -1,5 +1,6 @@
 #include "solver/material.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tinydem {
@@ -79,6 +80,26 @@ ContactLaw make_contact_law(const Material& particle, const Material& other) {
   law.mu_t = particle.twisting_friction;
   if (particle.normal_force == NormalForce::Floored) law.F_n_min = 0;
   law.adhesion = 2 * M_PI * adhesion_work(particle, other);
+  return law;
+}
+
+ContactLaw make_pair_law(const Material& a, const Material& b, const PairOverride* o) {
+  ContactLaw law = make_contact_law(a, b);  // E*, G*, adhesion: symmetric already
+  const bool floored = a.normal_force == NormalForce::Floored || b.normal_force == NormalForce::Floored;
+  law.F_n_min = floored ? 0 : -std::numeric_limits<double>::infinity();
+  // The same nu twice gives shear_damping_factor(nu) itself: a = b keeps make_contact_law's bits.
+  law.shear_damping = a.poisson == b.poisson ? shear_damping_factor(a.poisson) : std::sqrt(law.G_eff / (5 * law.E_eff));
+  double e = std::min(a.restitution, b.restitution);
+  law.mu_s = std::min(a.sliding_friction, b.sliding_friction);
+  law.mu_r = std::min(a.rolling_friction, b.rolling_friction);
+  law.mu_t = std::min(a.twisting_friction, b.twisting_friction);
+  if (o) {
+    if (o->restitution >= 0) e = o->restitution;
+    if (o->sliding >= 0) law.mu_s = o->sliding;
+    if (o->rolling >= 0) law.mu_r = o->rolling;
+    if (o->twisting >= 0) law.mu_t = o->twisting;
+  }
+  law.beta = floored ? floored_damping_ratio(e) : damping_ratio(e);
   return law;
 }
 

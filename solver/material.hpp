@@ -61,8 +61,30 @@ struct ContactLaw {
   double adhesion = 0;
 };
 
-// Particle material against another body. Friction and restitution come from
-// the particle material (the scene has one particle material).
+// Particle material against another body (a wall, or the same material).
+// Friction, restitution and the nu of the shear damping come from the
+// particle material.
 ContactLaw make_contact_law(const Material& particle, const Material& other);
+
+// The most materials a World takes (WorldConfig::materials).
+constexpr unsigned kMaxMaterials = 32;
+
+// The restitution and friction of one pair of particle materials, set
+// instead of derived (WorldConfig::overrides). A negative value keeps the
+// pair rule's (make_pair_law).
+struct PairOverride {
+  unsigned a = 0, b = 0;  // the two material indices, in either order
+  double restitution = -1;
+  double sliding = -1, rolling = -1, twisting = -1;  // mu_s, mu_r, mu_t
+};
+
+// Particle material a against particle material b (docs/physics.md section
+// 4.4): E*, G* and the work of adhesion from both; the restitution and each
+// friction coefficient the smaller of the two; the normal force floored if
+// either material floors it; c_s / c_n = sqrt(G* / (5 E*)) (the
+// shear_damping_factor of one nu). Symmetric, bit for bit, and for a = b
+// bit for bit make_contact_law(a, a). An override replaces restitution and
+// friction.
+ContactLaw make_pair_law(const Material& a, const Material& b, const PairOverride* o = nullptr);
 
 }  // namespace tinydem

@@ -32,6 +32,10 @@ struct MeshGroup {
   // +1 the side the face normals point to, -1 the other (a container's
   // walls). A centre pushed through a one-sided face is pushed back out.
   std::int8_t sides = 0;
+  // What the group is made of (docs/physics.md section 4.4): 0 the wall
+  // material (WorldConfig::wall), m + 1 the particle material m
+  // (WorldConfig::materials[m]).
+  std::uint8_t material = 0;
 };
 
 // Velocity of the group's surface at point c (a rigid motion).

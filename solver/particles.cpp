@@ -9,7 +9,7 @@ namespace tinydem {
 double sphere_mass(double density, double R) { return 4.0 / 3.0 * M_PI * density * R * R * R; }
 
 void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3& v_, const Vec3& w_,
-                          const Quat& q_, std::uint32_t id_) {
+                          const Quat& q_, std::uint32_t id_, std::uint8_t material_) {
   const double m = sphere_mass(density, R_);
   x.push_back(x_);
   v.push_back(v_);
@@ -19,6 +19,7 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
   inv_m.push_back(1.0 / m);
   inv_I.push_back(1.0 / (0.4 * m * R_ * R_));
   id.push_back(id_);
+  material.push_back(material_);
 }
 
 // In place, without allocating a copy of each array (fresh copies cost a
@@ -27,6 +28,7 @@ void Particles::push_back(const Vec3& x_, double R_, double density, const Vec3&
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   const bool compaction = n < size();
+  if (material.size() != size()) material.assign(size(), 0);  // arrays filled by hand: all of material 0
   auto apply = [&](auto& a) {
     if (compaction) {
       for (std::size_t k = 0; k < n; ++k) {
@@ -51,7 +53,7 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   // threshold of solver/fast/parallel.hpp).
   constexpr std::int64_t kParallelMin = 2048;
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) > kParallelMin)
-  for (int a = 0; a < 8; ++a) switch (a) {
+  for (int a = 0; a < 9; ++a) switch (a) {
       case 0: apply(q); break;
       case 1: apply(x); break;
       case 2: apply(v); break;
@@ -59,7 +61,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
       case 4: apply(R); break;
       case 5: apply(inv_m); break;
       case 6: apply(inv_I); break;
-      default: apply(id); break;
+      case 7: apply(id); break;
+      default: apply(material); break;
     }
 }
 

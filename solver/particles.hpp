@@ -14,11 +14,12 @@ struct Particles {
   std::vector<Quat> q;         // orientation, body -> world
   std::vector<double> R, inv_m, inv_I;
   std::vector<std::uint32_t> id;
+  std::vector<std::uint8_t> material;  // index into the World's materials (docs/physics.md section 4.4)
 
   std::size_t size() const { return x.size(); }
 
   void push_back(const Vec3& x_, double R_, double density, const Vec3& v_, const Vec3& w_, const Quat& q_,
-                 std::uint32_t id_);
+                 std::uint32_t id_, std::uint8_t material_ = 0);
   // Keeps particle order[k] as particle k: order is either ascending (it
   // drops the particles not in it) or a permutation of all of them.
   void permute(const std::vector<std::uint32_t>& order);
@@ -28,7 +29,8 @@ struct Particles {
 };
 
 // FNV-1a over the bytes of x, v, w, q (with_q) and id, in index order: a
-// fingerprint of the state's bits, for determinism checks.
+// fingerprint of the state's bits, for determinism checks. The materials,
+// which never change, are not part of it.
 std::uint64_t state_hash(const Particles& p, bool with_q = true);
 
 // m = 4/3 pi rho R^3 and I = 2/5 m R^2.

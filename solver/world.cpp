@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "solver/effects.hpp"
@@ -13,20 +15,83 @@ namespace tinydem {
 
 World::World(const WorldConfig& config, Mesh mesh) : config_(config), mesh_(std::move(mesh)) {
   config_.effects = canonical_effects(config_.effects);
+  if (mesh_.groups.empty() && !mesh_.elements.empty()) mesh_.groups.push_back({});
+  make_laws();
   if (mesh_.elements.empty()) config_.effects &= ~kMesh;  // a scene without meshes pays nothing for mesh code
   if (config_.material.viscosity == 0) config_.effects &= ~kDrag;
-  if (mesh_.groups.empty() && !mesh_.elements.empty()) mesh_.groups.push_back({});
-  particle_law_ = make_contact_law(config_.material, config_.material);
-  wall_law_ = make_contact_law(config_.material, config_.wall);
-  // Cohesion without a surface energy would cost and do nothing; without
-  // the effect a surface energy is not felt, nor counted in the energies.
-  if (particle_law_.adhesion == 0 && wall_law_.adhesion == 0) config_.effects &= ~kCohesion;
-  if (!(config_.effects & kCohesion)) particle_law_.adhesion = wall_law_.adhesion = 0;
   drag_coeff_ = 6.0 * M_PI * config_.material.viscosity;
   config_.periodic &= kPeriodicX | kPeriodicY | kPeriodicZ;
   escape_box_ = open_along(config_.domain, config_.periodic);
   images_ = PairImages(config_.domain, config_.periodic);
   update_face_normals();
+}
+
+// The tables of laws (docs/physics.md section 4.4), whether the force
+// loops must look laws up in them, and whether cohesion is felt anywhere.
+void World::make_laws() {
+  if (config_.materials.size() > kMaxMaterials)
+    throw std::invalid_argument("WorldConfig::materials: at most " + std::to_string(kMaxMaterials));
+  if (config_.materials.empty()) config_.materials.push_back(config_.material);
+  config_.material = config_.materials[0];
+  const std::vector<Material>& mat = config_.materials;
+  const std::size_t M = mat.size(), W = M + 1;
+  std::vector<const PairOverride*> over(M * M, nullptr);
+  for (const PairOverride& o : config_.overrides) {
+    if (o.a >= M || o.b >= M) throw std::invalid_argument("WorldConfig::overrides: a material index out of range");
+    over[o.a * M + o.b] = over[o.b * M + o.a] = &o;
+  }
+  unsigned slots_used = 0;  // bit s: some group is of wall slot s
+  for (const MeshGroup& g : mesh_.groups) {
+    if (g.material >= W) throw std::invalid_argument("MeshGroup::material: no such material");
+    slots_used |= 1u << g.material;
+  }
+  pair_laws_.assign(M * M, ContactLaw{});
+  wall_laws_.assign(M * W, ContactLaw{});
+  for (std::size_t a = 0; a < M; ++a) {
+    wall_laws_[a * W] = make_contact_law(mat[a], config_.wall);
+    for (std::size_t b = 0; b < M; ++b) {
+      const PairOverride* o = over[a * M + b];
+      // One material against itself, without an override: 4.3's law, bit for bit.
+      const ContactLaw law = o || a != b ? make_pair_law(mat[a], mat[b], o) : make_contact_law(mat[a], mat[a]);
+      pair_laws_[a * M + b] = law;
+      wall_laws_[a * W + 1 + b] = law;
+    }
+  }
+  // Cohesion without a surface energy would cost and do nothing; without
+  // the effect a surface energy is not felt, nor counted in the energies.
+  bool adhesion = false;
+  for (const ContactLaw& l : pair_laws_) adhesion |= l.adhesion != 0;
+  for (const ContactLaw& l : wall_laws_) adhesion |= l.adhesion != 0;
+  if (!adhesion) config_.effects &= ~kCohesion;
+  if (!(config_.effects & kCohesion)) {
+    for (ContactLaw& l : pair_laws_) l.adhesion = 0;
+    for (ContactLaw& l : wall_laws_) l.adhesion = 0;
+  }
+  // One particle material and one wall slot: the force loops take the one
+  // law of each, and never look anything up.
+  const unsigned slot = slots_used ? unsigned(__builtin_ctz(slots_used)) : 0;
+  several_laws_ = M > 1 || (slots_used & (slots_used - 1)) != 0;
+  particle_law_ = pair_laws_[0];
+  wall_law_ = wall_laws_[slot];
+}
+
+const ContactLaw& World::pair_law(unsigned a, unsigned b) const {
+  if (a >= material_count() || b >= material_count()) throw std::out_of_range("World::pair_law: no such material");
+  return pair_laws_[a * material_count() + b];
+}
+
+const ContactLaw& World::wall_law(unsigned a, unsigned slot) const {
+  if (a >= material_count() || slot > material_count()) throw std::out_of_range("World::wall_law: no such material");
+  return wall_laws_[a * (material_count() + 1) + slot];
+}
+
+const ContactLaw& World::law_between(std::size_t i, std::size_t j) const {
+  return pair_laws_[particles_.material[i] * material_count() + particles_.material[j]];
+}
+
+const ContactLaw& World::wall_law_of(std::size_t i, std::uint32_t element) const {
+  const unsigned slot = mesh_.groups[mesh_.elements[element].group].material;
+  return wall_laws_[particles_.material[i] * (material_count() + 1) + slot];
 }
 
 void World::wrap_positions() {
@@ -46,8 +111,10 @@ void World::update_face_normals() {
 }
 
 std::uint32_t World::add_particle(const Vec3& x, double R, const Vec3& v, const Vec3& w, const Quat& q,
-                                  double density) {
-  particles_.push_back(x, R, density > 0 ? density : config_.material.density, v, w, q, next_id_);
+                                  double density, unsigned material) {
+  if (material >= config_.materials.size()) throw std::out_of_range("World::add_particle: no such material");
+  particles_.push_back(x, R, density > 0 ? density : config_.materials[material].density, v, w, q, next_id_,
+                       std::uint8_t(material));
   escaped_.push_back(0);
   smallest_radius_ = particles_.size() == 1 ? R : std::min(smallest_radius_, R);
   need_rebuild_ = true;

@@ -19,6 +19,14 @@ namespace tinydem {
 struct WorldConfig {
   Material material;            // the particles
   Material wall;                // the mesh; young = infinity for a rigid wall
+  // Several particle materials (docs/physics.md section 4.4): a particle
+  // carries an index into them (add_particle). Empty: one, `material`;
+  // otherwise materials[0] replaces `material` (whose viscosity is the
+  // fluid's for every particle). At most kMaxMaterials.
+  std::vector<Material> materials;
+  // Pairs of materials whose restitution and friction are set instead of
+  // derived by the pair rule (make_pair_law).
+  std::vector<PairOverride> overrides;
   Vec3 gravity{0, 0, -9.81};
   double dt = 0;                // s; 0 = reference_dt of the smallest radius
   unsigned effects = 0;         // Effect bits
@@ -108,10 +116,12 @@ class World {
  public:
   explicit World(const WorldConfig& config, Mesh mesh = {});
 
-  // Adds a particle of the scene material (of its own density when density
-  // > 0: stiffness and friction stay the material's); returns its id.
+  // Adds a particle of material `material` (an index into the materials;
+  // of its own density when density > 0: stiffness and friction stay the
+  // material's); returns its id. Throws std::out_of_range for a material
+  // the World does not have.
   std::uint32_t add_particle(const Vec3& x, double R, const Vec3& v = {}, const Vec3& w = {}, const Quat& q = {},
-                             double density = 0);
+                             double density = 0, unsigned material = 0);
   // True when a sphere at x of radius R overlaps no particle and no active mesh element.
   bool is_free(const Vec3& x, double R) const;
 
@@ -136,8 +146,17 @@ class World {
   const Particles& particles() const { return particles_; }
   const Mesh& mesh() const { return mesh_; }
   const WorldConfig& config() const { return config_; }
-  const ContactLaw& particle_law() const { return particle_law_; }
-  const ContactLaw& wall_law() const { return wall_law_; }
+  const ContactLaw& particle_law() const { return particle_law_; }  // of material 0 against itself
+  const ContactLaw& wall_law() const { return wall_law_; }          // of material 0 against the wall
+  // The particle materials (config().materials, or the one material), and
+  // the law of each pair of them and of each against the wall.
+  std::size_t material_count() const { return config_.materials.size(); }
+  const ContactLaw& pair_law(unsigned a, unsigned b) const;
+  // Material a against a mesh group of MeshGroup::material slot.
+  const ContactLaw& wall_law(unsigned a, unsigned slot) const;
+  // True when the force loops look each contact's law up (several particle
+  // materials, or meshes of several); false: one law of each kind.
+  bool several_laws() const { return several_laws_; }
   double dt() const { return config_.dt; }
   double skin() const { return config_.skin; }
   double time() const { return time_; }
@@ -226,6 +245,7 @@ class World {
   void remove_escaped();
   bool pair_geometry(std::size_t i, std::uint32_t k, std::uint32_t j, ContactGeometry& g) const;  // diagnostics.cpp
   void wrap_positions();                   // along the periodic axes, into the domain (at a rebuild)
+  void make_laws();                        // pair_laws_, wall_laws_, and the effects they call for
 
   WorldConfig config_;
   Box escape_box_;     // the domain, open along the periodic axes: particles that leave it are removed
@@ -233,6 +253,15 @@ class World {
   Mesh mesh_;
   Particles particles_;
   ContactLaw particle_law_, wall_law_;
+  // The law of a pair of materials a, b is pair_laws_[a M + b] (M
+  // materials; symmetric), that of material a against a group of wall slot
+  // s wall_laws_[a (M + 1) + s]. Without several_laws_, particle_law_ and
+  // wall_law_ are the only ones in use.
+  std::vector<ContactLaw> pair_laws_, wall_laws_;
+  bool several_laws_ = false;
+  // The laws of particles i and j, and of particle i against mesh element e.
+  const ContactLaw& law_between(std::size_t i, std::size_t j) const;
+  const ContactLaw& wall_law_of(std::size_t i, std::uint32_t e) const;
   double drag_coeff_ = 0;   // 6 pi eta: gamma_v = 6 pi eta R / m (Stokes, any density)
 
   // The candidate contacts with their springs (docs/physics.md section 12),

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <stdexcept>
 
 #include "solver/world.hpp"
 
@@ -32,6 +33,9 @@ WorldState World::state() const {
 
 void World::restore(const WorldState& s) {
   particles_ = s.particles;
+  if (particles_.material.size() != particles_.size()) particles_.material.assign(particles_.size(), 0);  // a state without them: all of material 0
+  for (std::uint8_t m : particles_.material)
+    if (m >= material_count()) throw std::invalid_argument("World::restore: a particle of a material the World does not have");
   force_.assign(particles_.size(), Vec3{});
   torque_.assign(particles_.size(), Vec3{});
   pairs_ = s.pairs;

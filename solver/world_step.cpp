@@ -85,7 +85,8 @@ void World::compute_forces() {
         if constexpr (EffectSet::sliding) springs.u_s = &pairs_.u_s[k];
         if constexpr (EffectSet::rolling) springs.u_r = &pairs_.u_r[k];
         if constexpr (EffectSet::twisting) springs.u_t = &pairs_.u_t[k];
-        res = contact_force<EffectSet>(g, particle_law_, p.v[i] - p.v[j], p.w[i], p.w[j], dt, springs);
+        // The law of the two materials (section 4.4).
+        res = contact_force<EffectSet>(g, law_between(i, j), p.v[i] - p.v[j], p.w[i], p.w[j], dt, springs);
       } else {
         pairs_.erase_history(k);  // within the skin, not touching
       }
@@ -127,8 +128,8 @@ void World::mesh_forces(std::size_t i) {
     if constexpr (EffectSet::sliding) springs.u_s = &mesh_pairs_.u_s[t.k];
     if constexpr (EffectSet::rolling) springs.u_r = &mesh_pairs_.u_r[t.k];
     if constexpr (EffectSet::twisting) springs.u_t = &mesh_pairs_.u_t[t.k];
-    const ContactResult res =
-        contact_force<EffectSet>(t.g, wall_law_, p.v[i] - v_wall, p.w[i], group.angular_velocity, config_.dt, springs);
+    const ContactResult res = contact_force<EffectSet>(t.g, wall_law_of(i, t.e), p.v[i] - v_wall, p.w[i],
+                                                       group.angular_velocity, config_.dt, springs);
     force_[i] += res.F;
     if constexpr (EffectSet::rotation) torque_[i] += res.T_i;
   });

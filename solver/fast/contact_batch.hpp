@@ -22,6 +22,7 @@ struct PairBatch {
   // where each pair came from, for the scatter
   std::uint32_t k[kBatch], i[kBatch], j[kBatch];
   std::uint32_t deferred[kBatch];  // where the reaction on j goes (StepMachinery::deferred_F), kNoIndex: straight to j
+  std::uint32_t law[kBatch];  // with a table of laws: the pair's entry in it (m_i M + m_j)
   // in: d = x_i - x_j, |d|^2, radii, inverse masses, v_i - v_j, w_i, w_j
   Lanes3<kBatch> d, dv, w_i, w_j;
   double dist2[kBatch], R_i[kBatch], R_j[kBatch], inv_m_i[kBatch], inv_m_j[kBatch];
@@ -39,6 +40,8 @@ struct PairSources {
   const double *R, *inv_m;
   const Vec3 *u_s, *u_r;
   const double* u_t;
+  const std::uint8_t* material;  // each particle's material, and how many there are (for a table of laws)
+  std::uint32_t materials;
 };
 
 // Fills the lanes [0, b.count) whose i, j, k, d and dist2 are set: radii,
@@ -53,7 +56,8 @@ struct PairSources {
 #else
 #define TINYDEM_NOT_VECTORISED __attribute__((optimize("no-tree-vectorize")))
 #endif
-template <class EffectSet>
+// kTable: each lane's entry in the table of laws too.
+template <class EffectSet, bool kTable>
 [[gnu::noinline]] TINYDEM_NOT_VECTORISED void gather_lanes(PairBatch& b, const PairSources& src) {
   const int count = b.count;
 #if defined(__clang__)
@@ -71,6 +75,7 @@ template <class EffectSet>
     if constexpr (EffectSet::sliding) b.u_s.x[l] = src.u_s[k].x, b.u_s.y[l] = src.u_s[k].y, b.u_s.z[l] = src.u_s[k].z;
     if constexpr (EffectSet::rolling) b.u_r.x[l] = src.u_r[k].x, b.u_r.y[l] = src.u_r[k].y, b.u_r.z[l] = src.u_r[k].z;
     if constexpr (EffectSet::twisting) b.u_t[l] = src.u_t[k];
+    if constexpr (kTable) b.law[l] = src.material[i] * src.materials + src.material[j];
   }
 }
 #undef TINYDEM_NOT_VECTORISED
@@ -107,14 +112,17 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
 // slip[l] set where a lane would slip (its outputs are then to be redone).
 // flatten: everything the law calls is inlined, however many instantiations
 // share the translation unit (a call left in the loop stops vectorisation).
-template <class EffectSet, bool kAssumeSticking>
-[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt,
+// kTable: each lane takes its law from the table laws by its entry b.law[l];
+// otherwise every lane takes laws[0], the one law.
+template <class EffectSet, bool kTable, bool kAssumeSticking>
+[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw* laws, double dt,
                                            [[maybe_unused]] int* slip) {
   const Vec3 fallback_n{0, 0, 1};
   const int count = b.count;  // a local: the stores to slip cannot change it
   for (int l = 0; l < count; ++l) {
     const ContactGeometry g = contact_geometry<Partner::Sphere>(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l],
                                                                 b.inv_m_i[l], b.inv_m_j[l], fallback_n);
+    const ContactLaw& law = kTable ? laws[b.law[l]] : laws[0];
     const bool slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, law, dt);
     if constexpr (kAssumeSticking) slip[l] = slipping;
   }
@@ -122,14 +130,15 @@ template <class EffectSet, bool kAssumeSticking>
 
 // The law over a batch: every pair first as if it sticks, then the pairs
 // that slip again with their Coulomb limits, gathered into a batch of their
-// own (so that it vectorises too).
-template <class EffectSet>
-inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
+// own (so that it vectorises too). kTable and laws as in contact_lanes:
+// which of the two is decided per batch, never per pair.
+template <class EffectSet, bool kTable>
+inline void contact_forces(PairBatch& b, const ContactLaw* laws, double dt) {
   if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
-    contact_lanes<EffectSet, false>(b, law, dt, nullptr);
+    contact_lanes<EffectSet, kTable, false>(b, laws, dt, nullptr);
   } else {
     int slip[kBatch];
-    contact_lanes<EffectSet, true>(b, law, dt, slip);
+    contact_lanes<EffectSet, kTable, true>(b, laws, dt, slip);
     int slipping = 0;
     for (int l = 0; l < b.count; ++l) slipping += slip[l];
     if (slipping == 0) return;
@@ -150,8 +159,9 @@ inline void contact_forces(PairBatch& b, const ContactLaw& law, double dt) {
       if constexpr (EffectSet::sliding) s.u_s.set(m, b.u_s.get(l));
       if constexpr (EffectSet::rolling) s.u_r.set(m, b.u_r.get(l));
       if constexpr (EffectSet::twisting) s.u_t[m] = b.u_t[l];
+      if constexpr (kTable) s.law[m] = b.law[l];
     }
-    contact_lanes<EffectSet, false>(s, law, dt, nullptr);
+    contact_lanes<EffectSet, kTable, false>(s, laws, dt, nullptr);
     for (int m = 0; m < s.count; ++m) {
       const int l = from[m];
       b.F.set(l, s.F.get(m));

@@ -153,8 +153,12 @@ void FastPath::step(World& w) {
     s.f.resize(B);
     if constexpr (EffectSet::rotation) s.t.resize(B);
   }
-  const PairSources sources{p.v.data(),     p.w.data(),     p.R.data(),    p.inv_m.data(),
-                            pairs.u_s.data(), pairs.u_r.data(), pairs.u_t.data()};
+  const PairSources sources{p.v.data(),      p.w.data(),         p.R.data(),
+                            p.inv_m.data(),  pairs.u_s.data(),   pairs.u_r.data(),
+                            pairs.u_t.data(), p.material.data(), std::uint32_t(w.material_count())};
+  // One law, or a table of them (docs/physics.md section 4.4): decided
+  // once per batch, never per pair.
+  const bool table = w.several_laws_;
 
   // The pair loop's arrays as plain pointers: through the vectors, their
   // data pointers would be reloaded after every store.
@@ -196,8 +200,13 @@ void FastPath::step(World& w) {
       }
       PairBatch batch;
       auto run_batch = [&] {
-        gather_lanes<LawEffects<EffectSet>>(batch, sources);
-        contact_forces<LawEffects<EffectSet>>(batch, w.particle_law_, dt);
+        if (table) {
+          gather_lanes<LawEffects<EffectSet>, true>(batch, sources);
+          contact_forces<LawEffects<EffectSet>, true>(batch, w.pair_laws_.data(), dt);
+        } else {
+          gather_lanes<LawEffects<EffectSet>, false>(batch, sources);
+          contact_forces<LawEffects<EffectSet>, false>(batch, &w.particle_law_, dt);
+        }
         for (int l = 0; l < batch.count; ++l) {
           const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.deferred[l];
           const Vec3 F = batch.F.get(l);
@@ -260,9 +269,13 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
   StepMachinery& m = *w.machinery_;
   const Particles& p = w.particles_;
   PairList& mesh_pairs = w.mesh_pairs_;
+  const std::uint32_t wall_slots = std::uint32_t(w.material_count() + 1);
   WallBatch b;
   auto run = [&] {
-    wall_forces<LawEffects<EffectSet>>(b, w.wall_law_, w.config_.dt);
+    if (w.several_laws_)
+      wall_forces<LawEffects<EffectSet>, true>(b, w.wall_laws_.data(), w.config_.dt);
+    else
+      wall_forces<LawEffects<EffectSet>, false>(b, &w.wall_law_, w.config_.dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.i[l], k = b.k[l];
       f[i] += b.F.get(l);
@@ -287,6 +300,7 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
       const int l = b.count++;
       b.i[l] = std::uint32_t(i);
       b.k[l] = touch.k;
+      b.law[l] = std::uint32_t(p.material[i]) * wall_slots + group.material;  // read with a table of laws
       b.set_geometry(l, touch.g);
       b.dv.set(l, p.v[i] - surface_velocity(group, touch.c));
       if constexpr (EffectSet::rotation) b.w_i.set(l, p.w[i]), b.w_j.set(l, group.angular_velocity);
