@@ -35,6 +35,8 @@ glm::vec3 id_color(std::uint32_t id) {
 
 glm::vec3 species_color(std::uint32_t species) { return rgb(kPalette[species % 9]); }
 
+glm::vec3 material_color(std::uint32_t material) { return rgb(kPalette[material % 9]); }
+
 glm::vec3 uniform_color() { return rgb(0x3B7DD8); }
 
 glm::vec3 network_color() { return rgb(0xE8112D); }

@@ -40,6 +40,7 @@ struct FrameInput {
   Span<Vec3> v;      // may be empty unless colouring by speed
   Span<std::uint32_t> id;
   Span<std::uint32_t> species;  // may be empty unless colouring by species
+  Span<std::uint8_t> material;  // index into the materials (Particles::material); may be empty unless by material
   Span<double> value;           // may be empty unless colouring by value (a per-particle quantity)
   // Particle-particle contacts, any order (mesh contacts are left out): the
   // force network, and colours by force. May be empty.

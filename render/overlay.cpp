@@ -155,7 +155,56 @@ void color_bar(Painter& p, const RenderSettings& s, int width, int height) {
   p.text(bar_x + bar_w + 2 * u, bar_y + bar_h - 7 * u, lo);
 }
 
+// In the bottom right corner, when colouring by material: a square of each
+// material's colour and its name, one line each, in material order; those
+// that do not fit the picture's height end in a line "+N more".
+void material_legend(Painter& p, const RenderSettings& s, const FrameInput& f, int width, int height) {
+  const std::vector<LegendEntry> entries = material_legend_entries(s, f);
+  const float u = p.unit, margin = 6 * u, pad = 3 * u, square = 7 * u, gap = 3 * u, line = kLine * u;
+  // The top left panel takes about four lines; the legend keeps clear of it.
+  const int fit = std::max(1, static_cast<int>((height - 2 * margin - 2 * pad - 4 * line - 7 * u) / line) + 1);
+  const std::size_t shown = entries.size() <= std::size_t(fit) ? entries.size() : std::size_t(std::max(fit - 1, 0));
+  const std::string more = "+" + std::to_string(entries.size() - shown) + " more";
+  float text_w = shown < entries.size() ? p.width(more) : 0;
+  for (std::size_t k = 0; k < shown; ++k) text_w = std::max(text_w, p.width(entries[k].name));
+  const std::size_t lines = shown + (shown < entries.size() ? 1 : 0);
+  const float panel_w = square + gap + text_w + 2 * pad;
+  const float panel_h = line * static_cast<float>(lines - 1) + 7 * u + 2 * pad;
+  const float x0 = width - margin - panel_w, y0 = height - margin - panel_h;
+  p.quad(x0, y0, x0 + panel_w, y0 + panel_h, kPanel);
+  for (std::size_t k = 0; k < shown; ++k) {
+    const float y = y0 + pad + line * static_cast<float>(k);
+    const glm::vec3 c = material_color(entries[k].material);
+    const float rgba[4] = {c.r, c.g, c.b, 1};
+    p.quad(x0 + pad, y, x0 + pad + square, y + square, rgba);
+    p.text(x0 + pad + square + gap, y, entries[k].name);
+  }
+  if (shown < entries.size()) p.text(x0 + pad + square + gap, y0 + pad + line * static_cast<float>(shown), more);
+}
+
 }  // namespace
+
+std::vector<LegendEntry> material_legend_entries(const RenderSettings& s, const FrameInput& f) {
+  constexpr std::size_t kNameChars = 24;  // longer names are cut, ending in "..."
+  std::vector<bool> listed(s.material_names.size(), true);
+  if (f.material.empty()) {
+    if (listed.empty()) listed.push_back(true);  // every particle of material 0
+  } else {
+    for (std::size_t i = 0; i < f.material.size; ++i) {
+      if (f.material[i] >= listed.size()) listed.resize(f.material[i] + 1u, false);
+      listed[f.material[i]] = true;
+    }
+  }
+  std::vector<LegendEntry> out;
+  for (std::size_t m = 0; m < listed.size(); ++m) {
+    if (!listed[m]) continue;
+    std::string name = m < s.material_names.size() && !s.material_names[m].empty() ? s.material_names[m]
+                                                                                   : "material " + std::to_string(m);
+    if (name.size() > kNameChars) name = name.substr(0, kNameChars - 3) + "...";
+    out.push_back({static_cast<std::uint32_t>(m), name});
+  }
+  return out;
+}
 
 int time_decimals(double frame_interval) {
   if (!(frame_interval > 0) || !std::isfinite(frame_interval)) return -1;
@@ -196,6 +245,7 @@ std::vector<OverlayVertex> overlay_geometry(const RenderSettings& s, const Frame
   Painter p{out, unit};
   info_panel(p, s, f);
   if (!color_bar_label(s).empty()) color_bar(p, s, width, height);
+  if (s.color_by == ColorBy::Material) material_legend(p, s, f, width, height);
   return out;
 }
 

@@ -11,6 +11,7 @@ const char* color_by_name(ColorBy c) {
     case ColorBy::Force: return "force";
     case ColorBy::Species: return "species";
     case ColorBy::Value: return "value";
+    case ColorBy::Material: return "material";
   }
   return "?";
 }

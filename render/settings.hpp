@@ -13,9 +13,10 @@ namespace tinydem::render {
 constexpr int kMinSide = 16, kMaxSide = 8192;
 
 // Id: a categorical colour per particle; Species: one per FrameInput::species;
+// Material: one per FrameInput::material, with a legend naming them;
 // Radius, Speed, Force (the sum of |F_n| over a particle's contacts) and
 // Value (FrameInput::value): viridis over [range_lo, range_hi], with a colour bar.
-enum class ColorBy { Id, Radius, Speed, Uniform, Force, Species, Value };
+enum class ColorBy { Id, Radius, Speed, Uniform, Force, Species, Value, Material };
 enum class Pattern { Checker, BeachBall, Plain };
 
 struct CameraSpec {
@@ -59,8 +60,12 @@ struct RenderSettings {
   ColorBy color_by = ColorBy::Id;
   double range_lo = 0, range_hi = 1;  // of the mapped radius (m), speed (m/s), force (N) or value
   std::string value_name = "value";   // the colour bar's label when colouring by value
+  // The names of the materials (index = FrameInput::material), for the
+  // legend when colouring by material; empty: the legend lists "material k"
+  // for each material of the frame.
+  std::vector<std::string> material_names;
   Pattern pattern = Pattern::Checker;
-  bool overlay = true;       // text (title, time, frame, count) and the colour bar
+  bool overlay = true;       // text (title, time, frame, count) and the colour bar or the material legend
   std::string title;         // first overlay line, usually the scene name
   OverlayLayout layout;      // fixes the overlay's panel for a run
   Vec3 background{0.27, 0.31, 0.37};  // RGB in [0, 1]: a slate blue the light mesh and the beads stand out on
@@ -71,7 +76,7 @@ struct RenderSettings {
   bool shadows = true;
 };
 
-const char* color_by_name(ColorBy c);  // "id", "radius", "speed", "none", "force", "species", "value"
+const char* color_by_name(ColorBy c);  // "id", "radius", "speed", "none", "force", "species", "value", "material"
 const char* pattern_name(Pattern p);   // "checker", "beachball", "plain"
 
 }  // namespace tinydem::render

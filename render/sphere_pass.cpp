@@ -19,6 +19,7 @@ glm::vec3 base_color(const FrameInput& f, const RenderSettings& s, std::size_t i
   switch (s.color_by) {
     case ColorBy::Id: return id_color(id);
     case ColorBy::Species: return species_color(f.species.empty() ? 0 : f.species[i]);
+    case ColorBy::Material: return material_color(f.material.empty() ? 0 : f.material[i]);
     case ColorBy::Force: return viridis(normalized(force[i], s.range_lo, s.range_hi));
     case ColorBy::Value: return viridis(f.value.empty() ? 0.0 : normalized(f.value[i], s.range_lo, s.range_hi));
     case ColorBy::Radius: return viridis(normalized(f.R[i], s.range_lo, s.range_hi));

@@ -22,7 +22,7 @@ using namespace tinydem_test;
 namespace {
 
 
-const char* const kParticleHeader = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species";
+const char* const kParticleHeader = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material";
 const char* const kEnergyHeader = "time,kinetic,rotational,potential,elastic,particles,contacts,max_overlap_ratio,removed";
 
 // --- files ---
@@ -472,10 +472,10 @@ TEST_CASE("cli: bad scene files exit 2 with one line naming the file and the key
   const std::string nan = with(good, "position = [0.01, 0, 0.006]", "position = [nan, 0, 0]");
   const std::string no_duration = with(good, "duration = 0.002\n", "");
 
-  // A particles_file whose third line has 3 columns instead of 16.
+  // A particles_file whose third line has 3 columns instead of 17.
   const std::string with_csv =
       with(good, "dt = 1e-5\n", "dt = 1e-5\nparticles_file = \"beads.csv\"\n");
-  const std::string csv = std::string(kParticleHeader) + "\n0,0,0,0.01,0.001,0,0,0,1,0,0,0,0,0,0,0\n1,2,3\n";
+  const std::string csv = std::string(kParticleHeader) + "\n0,0,0,0.01,0.001,0,0,0,1,0,0,0,0,0,0,0,0\n1,2,3\n";
   // A mesh file whose only face refers to vertex 5 of 3.
   const std::string with_off = good + "\n[[mesh]]\nfile = \"ramp.off\"\n";
   const std::string off = "OFF\n3 1 0\n0 0 0\n0.01 0 0\n0 0.01 0\n3 0 1 5\n";

@@ -171,10 +171,11 @@ TEST_CASE("CSV frames carry each particle's id, and files without ids still read
   CHECK_THROWS_WITH(read_particles_csv(path), Catch::Contains("column 1 (id)"));
 }
 
-TEST_CASE("CSV frames carry each particle's species last; files without it read as species 0", "[io][species]") {
+TEST_CASE("CSV frames carry each particle's species before the material; files without it read as species 0",
+          "[io][species]") {
   TempDir dir;
   const std::string path = dir.file("frame.csv");
-  CHECK(std::string(kParticleCsvHeader) == "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species");
+  CHECK(std::string(kParticleCsvHeader) == "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material");
   ParticleTable rows(2);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     rows[k].id = std::int64_t(k);
@@ -183,9 +184,9 @@ TEST_CASE("CSV frames carry each particle's species last; files without it read 
   rows[0].species = 3, rows[1].species = 255;
   write_particles_csv(path, rows);
   const std::string text = read_file(path);
-  CHECK(text.rfind("id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species\n", 0) == 0);
-  CHECK(text.find(",0,0,0,3\n") != std::string::npos);
-  CHECK(text.find(",0,0,0,255\n") != std::string::npos);
+  CHECK(text.rfind("id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material\n", 0) == 0);
+  CHECK(text.find(",0,0,0,3,0\n") != std::string::npos);
+  CHECK(text.find(",0,0,0,255,0\n") != std::string::npos);
   const ParticleTable back = read_particles_csv(path);
   REQUIRE(back.size() == 2);
   CHECK(back[0].species == 3);
@@ -200,7 +201,7 @@ TEST_CASE("CSV frames carry each particle's species last; files without it read 
   // A species that is not a whole number in 0..255 names its column.
   for (const char* bad : {"256", "-1", "1.5", "", "x"}) {
     INFO("species '" << bad << "'");
-    write_raw(path, std::string(kParticleCsvHeader) + "\n5,1,2,3,0.5,4,5,6,1,0,0,0,7,8,9," + bad + "\n");
+    write_raw(path, std::string(kParticleCsvHeader) + "\n5,1,2,3,0.5,4,5,6,1,0,0,0,7,8,9," + bad + ",0\n");
     CHECK_THROWS_WITH(read_particles_csv(path), Catch::Contains(":2: column 16 (species): expected a whole number in 0..255"));
   }
 }

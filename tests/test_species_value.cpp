@@ -188,7 +188,7 @@ TEST_CASE("species: spawns and particles keep theirs by id in the CSV and VTK fr
   for (const auto& [k, species] : expected) {
     INFO("frame " << k);
     const std::string path = (whole / numbered("particles", k, "csv")).string();
-    CHECK(slurp(path).rfind("id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species\n", 0) == 0);
+    CHECK(slurp(path).rfind("id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material\n", 0) == 0);
     const ParticleTable rows = read_particles_csv(path);
     REQUIRE(rows.size() == species.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -334,7 +334,7 @@ quantities = ["species", "z"]
 TEST_CASE("species: particles_file rows take a species column; a frame without one reads as species 0",
           "[species]") {
   TempDir tmp;
-  tmp.write("beads.csv", std::string(kParticleCsvHeader) +
+  tmp.write("beads.csv", std::string(kParticleCsvHeaderWithoutMaterial) +
                              "\n0,0,0.05,0.02,0.005,0,0,0,1,0,0,0,0,0,0,7\n1,0.02,0.05,0.02,0.005,0,0,0,1,0,0,0,0,0,0,0\n");
   tmp.write("old.csv", std::string(kParticleCsvHeaderWithoutSpecies) + "\n4,0,0,0.02,0.005,0,0,0,1,0,0,0,0,0,0\n");
   std::string text = scene_text("");
@@ -398,7 +398,7 @@ TEST_CASE("value: an unknown render.value, or a species out of range, is one lin
 
   // A restart file of the format before species is refused, saying so.
   std::string bytes = slurp(run / "restart.bin");
-  REQUIRE(bytes.rfind("TDMRST05", 0) == 0);
+  REQUIRE(bytes.rfind("TDMRST06", 0) == 0);
   bytes[7] = '4';
   write_text(run / "restart.bin", bytes);
   const std::string before = slurp(run / "particles000005.csv");

@@ -2,8 +2,8 @@
 // draws DIR/particles%06d.csv again as DIR2/frame%06d.png (DIR2 defaults to
 // DIR). A directory of `tinydem run` holds render.toml, mesh%06d.csv,
 // energy.csv (the times) and, when the pictures draw contacts, contacts%06d.csv:
-// the redraw is the run's pictures byte for byte (species and the values of
-// render.value come from the CSV columns). CSV frames of another tool get
+// the redraw is the run's pictures byte for byte (species, material and the
+// values of render.value come from the CSV columns). CSV frames of another tool get
 // automatic framing and no mesh.
 #include <cstdio>
 #include <filesystem>

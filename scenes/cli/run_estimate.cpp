@@ -1,9 +1,11 @@
 // The calibration behind a run's estimate: 1,500 beads of the scene's radii
-// and material settling into an open box of five walls, with the scene's
-// effects, step and skin, and one more bead crossing the space above them at
-// the scene's impact speed; stepped 300 times untimed so that contacts form,
-// then 300 times timed. And one picture of the bed (after a first that
-// compiles the shaders), drawn and encoded as a run draws its frames.
+// and materials (in turn, so that a scene of several runs the force loops
+// that look each contact's law up) settling into an open box of five
+// walls, with the scene's effects, step and skin, and one more bead
+// crossing the space above them at the scene's impact speed; stepped 300
+// times untimed so that contacts form, then 300 times timed. And one
+// picture of the bed (after a first that compiles the shaders), drawn and
+// encoded as a run draws its frames.
 #include "scenes/cli/run_estimate.hpp"
 
 #include <algorithm>
@@ -68,6 +70,8 @@ MachineSpeed measure_machine_speed(const Simulation& sim, int width, int height)
   c.dt = e.dt > 0 ? e.dt : c.dt;
   c.effects |= kMesh;
   World w(c, open_box(lo, hi));
+  // The step is the scene's (estimate_steps: the smallest over its materials).
+  const unsigned materials = static_cast<unsigned>(w.material_count());
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(0, 1);
   for (int placed = 0, tries = 0; placed < 1500 && tries < 200000; ++tries) {
@@ -75,7 +79,8 @@ MachineSpeed measure_machine_speed(const Simulation& sim, int width, int height)
     const Vec3 x{lo.x + R + (hi.x - lo.x - 2 * R) * u(rng), lo.y + R + (hi.y - lo.y - 2 * R) * u(rng),
                  lo.z + R + (hi.z - lo.z - 2 * R) * u(rng)};
     if (!w.is_free(x, R)) continue;
-    w.add_particle(x, R, {0.1 * (2 * u(rng) - 1), 0.1 * (2 * u(rng) - 1), -0.2}, {});
+    w.add_particle(x, R, {0.1 * (2 * u(rng) - 1), 0.1 * (2 * u(rng) - 1), -0.2}, {}, {}, 0,
+                   static_cast<unsigned>(placed) % materials);
     ++placed;
   }
   // The fastest bead: across the space above the box, as far as 600 steps take it.

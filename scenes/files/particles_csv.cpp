@@ -1,5 +1,6 @@
-// CSV frames of particle state: id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species
-// (files without the species column, and without the id column, read too).
+// CSV frames of particle state: id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material
+// (files without the material column, without the species column, and
+// without the id column read too).
 #include <array>
 #include <cerrno>
 #include <cfloat>
@@ -12,13 +13,15 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/material.hpp"
 #include "scenes/files/atomic_file.hpp"
 #include "scenes/files/input_error.hpp"
 #include "scenes/files/particle_table.hpp"
 
 namespace tinydem {
 
-const char* const kParticleCsvHeader = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species";
+const char* const kParticleCsvHeader = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species,material";
+const char* const kParticleCsvHeaderWithoutMaterial = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz,species";
 const char* const kParticleCsvHeaderWithoutSpecies = "id,x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
 const char* const kParticleCsvHeaderWithoutId = "x,y,z,R,vx,vy,vz,q0,q1,q2,q3,wx,wy,wz";
 
@@ -103,12 +106,16 @@ Quat unit_quaternion(const Quat& q, int shift, const Where& at) {
   return std::abs(n2 - 1) <= kRoundOff ? q : normalized(q);
 }
 
-// Which of the optional columns a file has: the id first, the species last.
+// Which of the optional columns a file has: the id first, then the species
+// and the material last (a file with the material has the species too).
 struct Layout {
-  bool id = true, species = true;
-  std::size_t columns() const { return kColumns + (id ? 1 : 0) + (species ? 1 : 0); }
+  bool id = true, species = true, material = true;
+  std::size_t columns() const { return kColumns + (id ? 1 : 0) + (species ? 1 : 0) + (material ? 1 : 0); }
   const char* header() const {
-    return species ? kParticleCsvHeader : id ? kParticleCsvHeaderWithoutSpecies : kParticleCsvHeaderWithoutId;
+    return material  ? kParticleCsvHeader
+           : species ? kParticleCsvHeaderWithoutMaterial
+           : id      ? kParticleCsvHeaderWithoutSpecies
+                     : kParticleCsvHeaderWithoutId;
   }
 };
 
@@ -131,10 +138,15 @@ ParticleRow parse_row(std::string_view line, const Layout& layout, const Where& 
     at.fail("expected " + std::to_string(expected) + " columns " + layout.header() + ", found " +
             std::to_string(fields.size()));
   ParticleRow row;
-  if (layout.species)
-    row.species = static_cast<std::uint32_t>(parse_whole(fields.back(), kMaxSpecies, int(expected), "species", at));
-  if (layout.id) row.id = parse_whole(fields[0], LLONG_MAX, 1, "id", at);
   const int shift = layout.id ? 1 : 0;  // column numbers in messages count the id column
+  const int species_at = kColumns + shift;  // 0-based; the material follows it
+  if (layout.species)
+    row.species =
+        static_cast<std::uint32_t>(parse_whole(fields[species_at], kMaxSpecies, species_at + 1, "species", at));
+  if (layout.material)
+    row.material = static_cast<std::uint32_t>(
+        parse_whole(fields[species_at + 1], kMaxMaterials - 1, species_at + 2, "material", at));
+  if (layout.id) row.id = parse_whole(fields[0], LLONG_MAX, 1, "id", at);
   Columns c;
   for (int k = 0; k < kColumns; ++k) {
     const std::string_view field = fields[k + shift];
@@ -159,13 +171,15 @@ ParticleRow parse_row(std::string_view line, const Layout& layout, const Where& 
 // The columns the header names.
 Layout check_header(LineReader& lines, const std::string& path) {
   const std::string expected = std::string("expected the header line ") + kParticleCsvHeader + " (or " +
-                               kParticleCsvHeaderWithoutSpecies + ", or " + kParticleCsvHeaderWithoutId + ")";
+                               kParticleCsvHeaderWithoutMaterial + ", or " + kParticleCsvHeaderWithoutSpecies +
+                               ", or " + kParticleCsvHeaderWithoutId + ")";
   std::string_view line;
   if (!lines.next(line)) Where{path, 1}.fail(expected + ", found an empty file");
   if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte order mark
-  if (line == kParticleCsvHeader) return {true, true};
-  if (line == kParticleCsvHeaderWithoutSpecies) return {true, false};
-  if (line == kParticleCsvHeaderWithoutId) return {false, false};
+  if (line == kParticleCsvHeader) return {true, true, true};
+  if (line == kParticleCsvHeaderWithoutMaterial) return {true, true, false};
+  if (line == kParticleCsvHeaderWithoutSpecies) return {true, false, false};
+  if (line == kParticleCsvHeaderWithoutId) return {false, false, false};
   Where{path, 1}.fail(expected + ", found " + quoted(line));
 }
 
@@ -193,7 +207,7 @@ void write_particles_csv(const std::string& path, const ParticleTable& rows) {
       put(f, "%lld,", static_cast<long long>(row.id >= 0 ? row.id : std::int64_t(r)));
       const Columns c = columns(row);
       for (int k = 0; k < kColumns; ++k) put(f, "%.17g,", c[k]);
-      put(f, "%u\n", static_cast<unsigned>(row.species));
+      put(f, "%u,%u\n", static_cast<unsigned>(row.species), static_cast<unsigned>(row.material));
     }
   });
 }

@@ -128,6 +128,7 @@ std::array<int, 2> parse_size(const std::string& flag, const std::string& text) 
 
 PictureDefaults scene_defaults(const Scene& scene) {
   PictureDefaults d;
+  d.material_names = scene.material_names;
   Box b = kEmpty;
   grow_by_mesh(b, scene.mesh, d.content);
   double r_lo = kInf, r_hi = -kInf, v0 = 0;
@@ -281,13 +282,14 @@ render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDe
   const std::array<int, 2> wh = size[0] > 0 ? size : (k.size ? *k.size : std::array<int, 2>{1280, 720});
   s.width = wh[0];
   s.height = wh[1];
-  s.color_by = k.color_by == "radius"    ? render::ColorBy::Radius
-               : k.color_by == "speed"   ? render::ColorBy::Speed
-               : k.color_by == "none"    ? render::ColorBy::Uniform
-               : k.color_by == "force"   ? render::ColorBy::Force
-               : k.color_by == "species" ? render::ColorBy::Species
-               : k.color_by == "value"   ? render::ColorBy::Value
-                                         : render::ColorBy::Id;
+  s.color_by = k.color_by == "radius"     ? render::ColorBy::Radius
+               : k.color_by == "speed"    ? render::ColorBy::Speed
+               : k.color_by == "none"     ? render::ColorBy::Uniform
+               : k.color_by == "force"    ? render::ColorBy::Force
+               : k.color_by == "species"  ? render::ColorBy::Species
+               : k.color_by == "value"    ? render::ColorBy::Value
+               : k.color_by == "material" ? render::ColorBy::Material
+                                          : render::ColorBy::Id;
   s.force_scale = k.force_scale ? *k.force_scale : d.force_scale;
   if (k.range) {
     s.range_lo = (*k.range)[0];
@@ -316,6 +318,7 @@ render::RenderSettings picture_settings(const PictureKeys& keys, const PictureDe
   if (k.background) s.background = *k.background;
   s.force_network = k.force_network;
   s.value_name = k.value_name ? *k.value_name : particle_quantity_label(quantity);
+  s.material_names = !k.material_names.empty() ? k.material_names : d.material_names;
   s.layout = d.layout;
   if (k.frame_interval) s.layout.frame_interval = *k.frame_interval;
   if (k.max_time) s.layout.max_time = *k.max_time;
@@ -352,6 +355,11 @@ void write_picture_keys(const std::string& path, const render::RenderSettings& s
     put(f, "force_scale = %s\n", number(s.force_scale).c_str());
     put(f, "value = %s\n", toml_string(value).c_str());
     put(f, "value_name = %s\n", toml_string(s.value_name).c_str());
+    if (!s.material_names.empty()) {
+      std::string names;
+      for (const std::string& n : s.material_names) names += (names.empty() ? "" : ", ") + toml_string(n);
+      put(f, "material_names = [%s]\n", names.c_str());
+    }
     put(f, "# the overlay's fixed layout: what it shows at most over the run\n");
     put(f, "frame_interval = %s\n", number(s.layout.frame_interval).c_str());
     put(f, "max_time = %s\n", number(s.layout.max_time).c_str());

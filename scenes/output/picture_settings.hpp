@@ -33,6 +33,9 @@ struct PictureDefaults {
   double spin_hi = 1;             // colours by spin span [0, spin_hi] (speed_hi over the smallest radius); wx.. +-spin_hi
   double species_hi = 1;          // colours by the value species span [0, species_hi] (the largest species, at least 1)
   double force_scale = 1;         // N: a network line at full width; colours by force span [0, 2 force_scale]
+  // The names of the scene's materials, in index order: the legend of the
+  // colours by material. Empty (frames of another tool): "material k".
+  std::vector<std::string> material_names;
   render::OverlayLayout layout;   // what the overlay will show over the run
   std::string title;
 };

@@ -19,6 +19,7 @@ ParticleColumns::ParticleColumns(const ParticleTable& rows, std::optional<Partic
     ids = ids && p.id >= 0 && p.id <= 0xffffffffLL;
     id.push_back(static_cast<std::uint32_t>(p.id));
     species.push_back(p.species);
+    material.push_back(static_cast<std::uint8_t>(std::min<std::uint32_t>(p.material, 255)));
     // From the columns alone, as the run computes it from the same numbers.
     if (quantity) value.push_back(particle_quantity(*quantity, p.x, p.v, p.w, p.species));
   }
@@ -33,6 +34,7 @@ render::FrameInput ParticleColumns::input() const {
   f.v = v;
   f.id = id;
   f.species = species;
+  f.material = material;
   f.value = value;
   return f;
 }
@@ -113,6 +115,9 @@ void RunPictures::write(int frame, const Simulation& sim) {
   std::vector<std::uint32_t> species(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) species[i] = sim.species(p.id[i]);
   f.species = species;
+  // Each particle's material, as the World keeps it (ParticleColumns reads
+  // the same from the CSV frame's material column for a redraw).
+  if (p.material.size() == p.size()) f.material = p.material;
   std::vector<double> values;
   if (const auto q = colored_quantity(renderer_.settings(), value_)) {
     values.resize(p.size());

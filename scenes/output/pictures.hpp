@@ -35,6 +35,7 @@ struct ParticleColumns {
   std::vector<Quat> q;
   std::vector<std::uint32_t> id;  // the frame's id column; empty without one (then the row numbers)
   std::vector<std::uint32_t> species;
+  std::vector<std::uint8_t> material;  // the material column (0..kMaxMaterials-1, as CSV frames read it)
   std::vector<double> value;      // the quantity asked for, of each row; empty without one
   explicit ParticleColumns(const ParticleTable& rows, std::optional<ParticleQuantity> value = std::nullopt);
   render::FrameInput input() const;

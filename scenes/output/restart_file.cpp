@@ -14,8 +14,11 @@ namespace tinydem {
 namespace {
 
 // The format's tag: "TDMRST" and two digits of its version, raised whenever
-// the layout changes (05: the species of each particle id).
-constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '5'};
+// the layout changes (05: the species of each particle id; 06: the number
+// of materials and each particle's material). Files of format 05 read too,
+// as of one material.
+constexpr char kMagic[8] = {'T', 'D', 'M', 'R', 'S', 'T', '0', '6'};
+constexpr int kVersion = 6, kOldestVersion = 5;
 
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -70,6 +73,7 @@ struct Reader {
   const std::string& path;
   const std::string& bytes;
   std::size_t at = 0;
+  int version = kVersion;  // of the file, once check_whole has read it
 
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(path + ": restart file " + what + " (at byte " + std::to_string(at) + ")");
@@ -147,9 +151,11 @@ void put_particles(Writer& w, const Particles& p) {
   w.put(p.inv_m);
   w.put(p.inv_I);
   w.put(p.id);
+  w.put(p.material);
 }
 
-void get_particles(Reader& r, Particles& p) {
+// materials: how many the scene has; each particle's must be one of them.
+void get_particles(Reader& r, Particles& p, std::size_t materials) {
   r.get(p.x);
   r.get(p.v);
   r.get(p.w);
@@ -159,9 +165,15 @@ void get_particles(Reader& r, Particles& p) {
   r.get(p.inv_I);
   r.get(p.id);
   const std::size_t n = p.x.size();
+  if (r.version >= 6)
+    r.get(p.material);
+  else
+    p.material.assign(n, 0);  // format 05: of one material
   if (p.v.size() != n || p.w.size() != n || p.q.size() != n || p.R.size() != n || p.inv_m.size() != n ||
-      p.inv_I.size() != n || p.id.size() != n)
+      p.inv_I.size() != n || p.id.size() != n || p.material.size() != n)
     r.fail("has particle arrays of different lengths");
+  for (std::uint8_t m : p.material)
+    if (m >= materials) r.fail("has a particle of material " + std::to_string(m) + ", which the scene does not have");
 }
 
 // Lists must index within the particles and the mesh, so that a damaged
@@ -202,6 +214,7 @@ std::string encode_restart(const Simulation& sim, int frame, std::uint64_t finge
   w.put(std::uint8_t(run.vtk));
   w.put(std::uint64_t(run.files.size()));
   for (const std::string& f : run.files) w.put(f);
+  w.put(std::uint32_t(sim.world().material_count()));
   put_particles(w, s.particles);
   w.put(s.pairs);
   w.put(s.mesh_pairs);
@@ -236,19 +249,29 @@ void write_restart(const std::string& path, const std::string& bytes) {
 
 namespace {
 
-// The magic and the checksum; InputError naming the file otherwise.
-void check_whole(const Reader& r) {
+// The version of a tag "TDMRSTnn" this build reads, or 0.
+int version_of(const std::string& bytes) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, 6) != 0) return 0;
+  for (int v = kOldestVersion; v <= kVersion; ++v) {
+    const char digits[2] = {char('0' + v / 10), char('0' + v % 10)};
+    if (std::memcmp(bytes.data() + 6, digits, 2) == 0) return v;
+  }
+  return 0;
+}
+
+// The magic and the checksum, and sets r.version; InputError naming the file otherwise.
+void check_whole(Reader& r) {
   const std::string& bytes = r.bytes;
-  if (bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, 6) == 0 &&
-      std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+  r.version = version_of(bytes);
+  if (bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, 6) == 0 && r.version == 0) {
     std::string format = bytes.substr(6, 2);
     for (char& c : format)
       if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
-    r.fail("is of format " + format + ", written by another version of tinydem (this one reads format " +
-           std::string(kMagic + 6, 2) + "): run the scene again without --resume");
+    r.fail("is of format " + format + ", written by another version of tinydem (this one reads formats 0" +
+           std::to_string(kOldestVersion) + " and " + std::string(kMagic + 6, 2) +
+           "): run the scene again without --resume");
   }
-  if (bytes.size() < sizeof kMagic + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    r.fail("is not a tinydem restart file of this version");
+  if (bytes.size() < sizeof kMagic + 8 || r.version == 0) r.fail("is not a tinydem restart file of this version");
   std::uint64_t sum = 0;
   std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
   if (fnv1a(14695981039346656037ull, bytes.data(), bytes.size() - 8) != sum) r.fail("is damaged (checksum)");
@@ -302,8 +325,17 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
   if (frame < 0 || frame > sim.scene().frames) r.fail("names a frame outside the run");
   get_run(r);  // read_restart_run's
 
+  // The scene's materials: a resume with a scene of other materials would
+  // give particles materials they never had.
+  std::uint32_t materials = 1;  // format 05: one
+  if (r.version >= 6) r.get(materials);
+  const std::size_t scene_materials = sim.world().material_count();
+  if (materials != scene_materials)
+    r.fail("was written for a scene of " + std::to_string(materials) + " material" + (materials == 1 ? "" : "s") +
+           ", and this scene has " + std::to_string(scene_materials) + ": run the scene again without --resume");
+
   WorldState s;
-  get_particles(r, s.particles);
+  get_particles(r, s.particles, scene_materials);
   r.get(s.pairs);
   r.get(s.mesh_pairs);
   r.get(s.x_built);
@@ -331,6 +363,8 @@ int read_restart(const std::string& path, Simulation& sim, std::uint64_t fingerp
     r.fail("does not match the scene's mesh");
   for (const Element& e : s.mesh.elements)
     if (e.group < 0 || std::size_t(e.group) >= s.mesh.groups.size()) r.fail("has an element of no group");
+  // What each group is made of is the scene's, never changed by a run.
+  for (std::size_t g = 0; g < s.mesh.groups.size(); ++g) s.mesh.groups[g].material = sim.world().mesh().groups[g].material;
 
   std::uint64_t spawners = 0;
   r.get(spawners);

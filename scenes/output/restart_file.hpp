@@ -1,6 +1,7 @@
 // Restart files: the full state of a run at a frame (World state with its
-// contact springs, spawner state, each particle's species), written after the frame's other files so
-// that `tinydem run SCENE --resume DIR` continues bit for bit from the last
+// contact springs, spawner state, each particle's species and material),
+// written after the frame's other files so that
+// `tinydem run SCENE --resume DIR` continues bit for bit from the last
 // complete frame. Binary, for this build only: the header carries a
 // fingerprint of the scene and its overrides, checked on resume.
 #pragma once

@@ -55,6 +55,9 @@ void write_point_data(std::FILE* f, const ParticleTable& rows) {
   write_array(f, "Int32", "species", 1, n, [&](std::FILE* g, std::size_t i) {
     put(g, " %u", static_cast<unsigned>(rows[i].species));
   });
+  write_array(f, "Int32", "material", 1, n, [&](std::FILE* g, std::size_t i) {
+    put(g, " %u", static_cast<unsigned>(rows[i].material));
+  });
   put(f, "      </PointData>\n");
 }
 

@@ -14,7 +14,9 @@ namespace tinydem {
 // One vertex per particle at its position, with point data "id", "radius"
 // (1 component), "velocity" (3), "angular_velocity" (3), "orientation" (4:
 // w x y z, the order ParaView's quaternion glyph orientation expects) and
-// "species" (1, an integer), in ASCII with round-trip precision. Throws std::runtime_error naming the path.
+// "species" and "material" (1 each, integers: the particle's kind and its index
+// into the scene's materials), in ASCII with round-trip precision. Throws
+// std::runtime_error naming the path.
 void write_particles_vtp(const std::string& path, const ParticleTable& rows);
 
 // The walls: the elements of the mesh's active groups (a removed group is

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -55,7 +56,7 @@ void Spawner::attempt(World& world, std::vector<std::uint32_t>& species_by_id) {
       x[c] = lo < hi ? lo + (hi - lo) * uniform() : 0.5 * (spec_.box.lo[c] + spec_.box.hi[c]);
     }
     if (!world.is_free(x, R)) continue;
-    const std::uint32_t id = world.add_particle(x, R, spec_.velocity);
+    const std::uint32_t id = world.add_particle(x, R, spec_.velocity, {}, {}, 0, spec_.material);
     if (species_by_id.size() <= id) species_by_id.resize(std::size_t(id) + 1, 0);
     species_by_id[id] = spec_.species;
     ++placed_;
@@ -64,6 +65,47 @@ void Spawner::attempt(World& world, std::vector<std::uint32_t>& species_by_id) {
 }
 
 namespace {
+
+// Several materials (or a mesh of a named one): the step, the Rayleigh time
+// and the shortest contact over every material the particles and spawns are
+// of, and every wall against each. The reference step of each material is
+// that of its particles against themselves; a pair of two materials a, b is
+// never stiffer for its mass than the stiffer of the two alone (with
+// x = 1/E*, rho* = 1/(1/rho_a + 1/rho_b): (x_a + x_b) rho* >= min(x_a rho_a,
+// x_b rho_b), the mediant), nor a particle against a wall, which does not
+// move (rho* = rho_a, and the wall only softens E*): the smallest reference
+// step over the materials is safe for every contact.
+void estimate_materials(const Scene& s, StepEstimates& e) {
+  std::vector<bool> used(s.material_count(), false);
+  for (const ParticleRow& p : s.particles) used.at(p.material) = true;
+  for (const SpawnSpec& sp : s.spawns) used.at(sp.material) = true;
+  std::vector<bool> slots(s.material_count() + 1, false);  // the wall slots of groups with elements
+  for (const Element& el : s.mesh.elements) slots.at(s.mesh.groups.at(el.group).material) = true;
+  const auto material = [&](std::size_t a) -> const Material& { return s.materials.empty() ? s.material : s.materials[a]; };
+  const auto slot_material = [&](std::size_t k) -> const Material& { return k == 0 ? s.wall : material(k - 1); };
+  double dt = std::numeric_limits<double>::infinity();
+  e.rayleigh = std::numeric_limits<double>::infinity();
+  double contact = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < used.size(); ++a) {
+    if (!used[a]) continue;
+    const Material& ma = material(a);
+    dt = std::min(dt, reference_dt(e.r_min, ma));
+    e.rayleigh = std::min(e.rayleigh, rayleigh_time(e.r_min, ma));
+    if (!(e.impact_speed > 0)) continue;
+    const double m_a = sphere_mass(ma.density, e.r_min);
+    for (std::size_t b = a; b < used.size(); ++b) {
+      if (!used[b]) continue;
+      const double m_b = sphere_mass(material(b).density, e.r_min);
+      contact = std::min(contact, hertz_contact_time(m_a * m_b / (m_a + m_b), e.r_min / 2,
+                                                     effective_young(ma, material(b)), e.impact_speed));
+    }
+    for (std::size_t k = 0; k < slots.size(); ++k)
+      if (slots[k])
+        contact = std::min(contact, hertz_contact_time(m_a, e.r_min, effective_young(ma, slot_material(k)), e.impact_speed));
+  }
+  if (!(s.dt > 0)) e.dt = dt;
+  if (std::isfinite(contact)) e.contact_time = contact;
+}
 
 StepEstimates estimate_steps(const Scene& s) {
   StepEstimates e;
@@ -87,13 +129,19 @@ StepEstimates estimate_steps(const Scene& s) {
   e.dt = s.dt > 0 ? s.dt : (e.r_min > 0 ? reference_dt(e.r_min, s.material) : 0);
   if (e.r_min <= 0) return e;
 
-  e.rayleigh = rayleigh_time(e.r_min, s.material);
-  // The shortest contact: the smallest particle on the stiffest partner.
-  const double m = sphere_mass(s.material.density, e.r_min);
-  const bool walls = !s.mesh.elements.empty();
-  const double E_eff = walls ? effective_young(s.material, s.wall) : effective_young(s.material, s.material);
-  const double m_eff = walls ? m : m / 2, R_eff = walls ? e.r_min : e.r_min / 2;
-  if (e.impact_speed > 0) e.contact_time = hertz_contact_time(m_eff, R_eff, E_eff, e.impact_speed);
+  bool one_law = s.materials.size() <= 1;  // one material, and walls of [wall_material] only
+  for (const MeshGroup& g : s.mesh.groups) one_law = one_law && g.material == 0;
+  if (one_law) {
+    e.rayleigh = rayleigh_time(e.r_min, s.material);
+    // The shortest contact: the smallest particle on the stiffest partner.
+    const double m = sphere_mass(s.material.density, e.r_min);
+    const bool walls = !s.mesh.elements.empty();
+    const double E_eff = walls ? effective_young(s.material, s.wall) : effective_young(s.material, s.material);
+    const double m_eff = walls ? m : m / 2, R_eff = walls ? e.r_min : e.r_min / 2;
+    if (e.impact_speed > 0) e.contact_time = hertz_contact_time(m_eff, R_eff, E_eff, e.impact_speed);
+  } else {
+    estimate_materials(s, e);
+  }
 
   auto say = [&](const std::string& text) { e.warnings.push_back(text); };
   std::ostringstream os;
@@ -193,6 +241,8 @@ Simulation::Simulation(const Scene& scene, bool track_orientation) : scene_(scen
   check_intervals(scene_, estimates_.dt);
   WorldConfig c;
   c.material = scene_.material;
+  c.materials = scene_.materials;  // empty: the one [material]
+  c.overrides = scene_.pair_overrides;
   c.wall = scene_.wall;
   c.gravity = scene_.gravity;
   c.dt = estimates_.dt;
@@ -205,7 +255,7 @@ Simulation::Simulation(const Scene& scene, bool track_orientation) : scene_(scen
   c.orientation = track_orientation;
   world_ = std::make_unique<World>(c, scene_.mesh);
   for (const ParticleRow& p : scene_.particles) {
-    const std::uint32_t id = world_->add_particle(p.x, p.R, p.v, p.w, p.q);
+    const std::uint32_t id = world_->add_particle(p.x, p.R, p.v, p.w, p.q, 0, p.material);
     if (species_by_id_.size() <= id) species_by_id_.resize(std::size_t(id) + 1, 0);
     species_by_id_[id] = p.species;
   }
@@ -311,7 +361,7 @@ ParticleTable Simulation::table() const {
   ParticleTable rows(p.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t i = order[k];
-    rows[k] = {p.id[i], p.x[i], p.R[i], p.v[i], p.q[i], p.w[i], species(p.id[i])};
+    rows[k] = {p.id[i], p.x[i], p.R[i], p.v[i], p.q[i], p.w[i], species(p.id[i]), p.material[i]};
   }
   return rows;
 }

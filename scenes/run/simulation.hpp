@@ -19,7 +19,8 @@ namespace tinydem {
 class Spawner {
  public:
   explicit Spawner(const SpawnSpec& spec) : spec_(spec), rng_(spec.seed) {}
-  // Places what fits; each placed particle's species goes to species_by_id[its id].
+  // Places what fits, of the spawn's material; each placed particle's
+  // species goes to species_by_id[its id].
   void attempt(World& world, std::vector<std::uint32_t>& species_by_id);
   bool done() const { return placed_ >= spec_.count; }
   // start_spawn / stop_spawn events; a stopped spawner places nothing.
@@ -89,7 +90,7 @@ class Simulation {
   // events before it as fired and sets the spawners' start/stop state.
   void sync_events();
 
-  // The particles in id order, for writers (with their species).
+  // The particles in id order, for writers (with their species and material indices).
   ParticleTable table() const;
 
   // The species of every particle the run has had, by id ([[particle]] and

@@ -36,7 +36,8 @@ using namespace scene_toml;
 // --- overrides ---
 
 const std::vector<std::string> kTableSections = {"run", "material", "wall_material", "camera", "render", "quick", "output"};
-const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure", "probe"};
+const std::vector<std::string> kArraySections = {"particle", "spawn", "mesh", "event", "measure", "probe", "pair"};
+// "material" is both: one [material], or named [[material]] entries.
 
 // "section.key=value" or "array[k].key=value": value is TOML; the new node
 // keeps "<origin> <text>" as its source path (origin "--set" or "quick.set"),
@@ -63,7 +64,14 @@ void apply_override(const Reader& r, toml::table& root, const std::string& text,
       bad("expected array[index].key=value");
     section = section.substr(0, open);
   }
-  const bool array = is_one_of(section, kArraySections);
+  const bool array = is_one_of(section, kArraySections) || (section == "material" && index >= 0);
+  if (section == "material") {
+    const toml::node* m = root.get("material");
+    if (index < 0 && m && m->is_array())
+      bad("the scene's materials are [[material]] entries; name one: material[0]." + key + "=...");
+    if (index >= 0 && m && m->is_table())
+      bad("the scene's material is one [material] table, not [[material]] entries: material." + key + "=...");
+  }
   if (array && index < 0)
     bad("[[" + section + "]] is an array of tables; name an entry: " + section + "[0]." + key + "=...");
   if (!array && index >= 0) bad("[" + section + "] is a table, not an array of tables");
@@ -120,12 +128,15 @@ void apply_quick(const Reader& r, toml::table& root) {
 void check_sections(const Reader& r, const toml::table& root) {
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
-    if (is_one_of(key, kTableSections)) {
+    if (key == "material") {
+      if (!v.is_table() && !v.is_array())
+        r.fail(&v, key, "expected a table [material], or named [[material]] entries");
+    } else if (is_one_of(key, kTableSections)) {
       if (!v.is_table()) r.fail(&v, key, "expected a table [" + key + "]");
     } else if (!is_one_of(key, kArraySections)) {
       r.fail(&v, key,
-             "unknown section; allowed: [run], [material], [wall_material], [camera], [render], [output], [quick], "
-             "[[particle]], [[spawn]], [[mesh]], [[event]], [[measure]], [[probe]]");
+             "unknown section; allowed: [run], [material] or [[material]], [wall_material], [camera], [render], "
+             "[output], [quick], [[pair]], [[particle]], [[spawn]], [[mesh]], [[event]], [[measure]], [[probe]]");
     }
   }
 }
@@ -202,9 +213,12 @@ const toml::node* read_run(const Reader& r, const Section& s, Scene& scene) {
   return file;
 }
 
-Material read_material(const Reader& r, const Section& s) {
-  r.check_keys(s, {"density", "young", "poisson", "restitution", "sliding_friction", "rolling_friction",
-                   "twisting_friction", "viscosity", "normal_force", "surface_energy"});
+// [material], or one [[material]] entry (named: its `name` key too, read by read_materials).
+Material read_material(const Reader& r, const Section& s, bool named = false) {
+  std::vector<std::string> keys = {"density", "young", "poisson", "restitution", "sliding_friction", "rolling_friction",
+                                   "twisting_friction", "viscosity", "normal_force", "surface_energy"};
+  if (named) keys.insert(keys.begin(), "name");
+  r.check_keys(s, keys);
   Material m;
   m.density = r.number(s, "density", kPositive);
   m.young = r.number(s, "young", kPositive);
@@ -219,6 +233,90 @@ Material read_material(const Reader& r, const Section& s) {
   m.normal_force = choice(r, s, "normal_force", {"signed", "floored"}, "signed") == "floored" ? NormalForce::Floored
                                                                                              : NormalForce::Signed;
   return m;
+}
+
+// [material] (scene.material), or the [[material]] entries (scene.materials,
+// scene.material_names; scene.material is the first).
+void read_materials(const Reader& r, const toml::table& root, Scene& scene) {
+  const toml::node* n = root.get("material");
+  if (!n)
+    throw InputError(r.file() + ": [material]: missing table (or named [[material]] entries, one per material)");
+  if (const toml::table* t = n->as_table()) {
+    scene.material = read_material(r, Section{*t, "material"});
+    return;
+  }
+  const std::vector<Section> list = entries(r, root, "material");
+  if (list.empty()) r.fail(n, "material", "expected at least one [[material]] entry");
+  for (const Section& s : list) {
+    if (scene.materials.size() == kMaxMaterials)
+      r.fail(&s.table, s.name, "at most " + std::to_string(kMaxMaterials) + " [[material]] entries");
+    const toml::node* name_node = r.find(s, "name", true);
+    const std::string name = r.string(*name_node, s.name + ".name");
+    if (name.empty()) r.fail(name_node, s.name + ".name", "expected a non-empty name");
+    const auto dup = std::find(scene.material_names.begin(), scene.material_names.end(), name);
+    if (dup != scene.material_names.end())
+      r.fail(name_node, s.name + ".name",
+             "duplicate material name '" + name + "' (also material[" +
+                 std::to_string(dup - scene.material_names.begin()) + "])");
+    scene.materials.push_back(read_material(r, s, true));
+    scene.material_names.push_back(name);
+  }
+  scene.material = scene.materials.front();
+}
+
+// The index of the [[material]] a string node names, failing at it otherwise.
+std::uint32_t material_index(const Reader& r, const toml::node& n, const std::string& key, const Scene& scene) {
+  const std::string name = r.string(n, key);
+  if (scene.material_names.empty())
+    r.fail(&n, key,
+           "the scene has no named materials (its one [material] is every particle's): name them in "
+           "[[material]] entries to give '" + name + "'");
+  const auto it = std::find(scene.material_names.begin(), scene.material_names.end(), name);
+  if (it == scene.material_names.end())
+    r.fail(&n, key, "unknown material '" + name + "'; the scene's materials: " + join(scene.material_names));
+  return static_cast<std::uint32_t>(it - scene.material_names.begin());
+}
+
+// material = "<name>" of a [[particle]], [[spawn]] or [[mesh]]; nothing when absent.
+std::optional<std::uint32_t> read_material_key(const Reader& r, const Section& s, const Scene& scene) {
+  const toml::node* n = r.find(s, "material", false);
+  if (!n) return std::nullopt;
+  return material_index(r, *n, s.name + ".material", scene);
+}
+
+// [[pair]]: restitution and friction set for one pair of named materials.
+void read_pairs(const Reader& r, const toml::table& root, Scene& scene) {
+  for (const Section& s : entries(r, root, "pair")) {
+    r.check_keys(s, {"materials", "restitution", "sliding_friction", "rolling_friction", "twisting_friction"});
+    const toml::node* names = r.find(s, "materials", true);
+    const std::string key = s.name + ".materials";
+    if (scene.material_names.empty())
+      r.fail(names, key, "the scene has no named materials: [[pair]] needs [[material]] entries");
+    const toml::array* a = names->as_array();
+    if (!a || a->size() != 2)
+      r.fail(names, key, "expected two material names, [\"a\", \"b\"] (the same name twice: a material against itself)");
+    PairOverride o;
+    o.a = material_index(r, *a->get(0), key + "[0]", scene);
+    o.b = material_index(r, *a->get(1), key + "[1]", scene);
+    auto value = [&](const char* k, const Range& range) {
+      return r.find(s, k, false) ? r.number(s, k, range) : -1.0;
+    };
+    o.restitution = value("restitution", kRestitution);
+    o.sliding = value("sliding_friction", kNonNegative);
+    o.rolling = value("rolling_friction", kNonNegative);
+    o.twisting = value("twisting_friction", kNonNegative);
+    if (o.restitution < 0 && o.sliding < 0 && o.rolling < 0 && o.twisting < 0)
+      r.fail(&s.table, s.name,
+             "expected at least one of restitution, sliding_friction, rolling_friction, twisting_friction");
+    for (std::size_t k = 0; k < scene.pair_overrides.size(); ++k) {
+      const PairOverride& p = scene.pair_overrides[k];
+      if ((p.a == o.a && p.b == o.b) || (p.a == o.b && p.b == o.a))
+        r.fail(names, key,
+               "the pair '" + scene.material_names[o.a] + "', '" + scene.material_names[o.b] + "' is also pair[" +
+                   std::to_string(k) + "]: expected each pair at most once");
+    }
+    scene.pair_overrides.push_back(o);
+  }
 }
 
 // Walls share the particle material's restitution and friction (the contact
@@ -243,10 +341,11 @@ std::uint32_t read_species(const Reader& r, const Section& s) {
   return n ? static_cast<std::uint32_t>(r.integer(*n, s.name + ".species", 0, kMaxSpecies)) : 0;
 }
 
-ParticleRow read_particle(const Reader& r, const Section& s) {
-  r.check_keys(s, {"position", "radius", "velocity", "angular_velocity", "orientation", "species"});
+ParticleRow read_particle(const Reader& r, const Section& s, const Scene& scene) {
+  r.check_keys(s, {"position", "radius", "velocity", "angular_velocity", "orientation", "species", "material"});
   ParticleRow p;
   p.species = read_species(r, s);
+  p.material = read_material_key(r, s, scene).value_or(0);
   p.x = r.vec3(s, "position");
   p.R = r.number(s, "radius", kPositive);
   p.v = r.vec3(s, "velocity", Vec3{});
@@ -272,10 +371,11 @@ void read_particles_file(const Reader& r, const toml::node& n, Scene& scene) {
   scene.particles.insert(scene.particles.end(), rows.begin(), rows.end());
 }
 
-SpawnSpec read_spawn(const Reader& r, const Section& s) {
-  r.check_keys(s, {"name", "box", "count", "radius", "velocity", "rate", "seed", "species"});
+SpawnSpec read_spawn(const Reader& r, const Section& s, const Scene& scene) {
+  r.check_keys(s, {"name", "box", "count", "radius", "velocity", "rate", "seed", "species", "material"});
   SpawnSpec sp;
   sp.species = read_species(r, s);
+  sp.material = read_material_key(r, s, scene).value_or(0);
   sp.name = "spawn" + s.name.substr(s.name.find('[') + 1, s.name.find(']') - s.name.find('[') - 1);
   if (const toml::node* n = r.find(s, "name", false)) {
     sp.name = r.string(*n, s.name + ".name");
@@ -406,7 +506,7 @@ std::pair<std::string, const toml::node*> group_name(const Reader& r, const Sect
 void read_builder_entry(const Reader& r, const Section& s, const toml::node& builder_node, Scene& scene) {
   const std::string builder = r.string(builder_node, s.name + ".builder");
   const auto [name, name_node] = group_name(r, s, scene);
-  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group", "accept", "sides"});
+  const TomlBuilderArgs args(s.table, r.file(), s.name, {"builder", "group", "accept", "sides", "material"});
   const std::vector<BuiltPart> parts = build(builder, args);
   args.check_all_used(builder);
   for (const BuiltPart& part : parts) {
@@ -448,11 +548,17 @@ void read_mesh_entry(const Reader& r, const Section& s, Scene& scene) {
   const std::vector<std::string> accept = read_accept(r, s);
   // sides: which side of the faces the particles are on ("both": thin sheets).
   const std::string sides = choice(r, s, "sides", {"both", "front", "back"}, "both");
+  // material: what every group of the entry is made of (MeshGroup::material:
+  // the named material's index + 1); omitted: [wall_material] (slot 0).
+  const std::optional<std::uint32_t> material = read_material_key(r, s, scene);
+  const std::uint8_t slot = material ? static_cast<std::uint8_t>(*material + 1) : 0;
   const std::size_t first = scene.mesh.groups.size();
   read_mesh_elements(r, s, scene);
   scene.group_accepts.resize(scene.mesh.groups.size(), accept);
-  for (std::size_t g = first; g < scene.mesh.groups.size(); ++g)
+  for (std::size_t g = first; g < scene.mesh.groups.size(); ++g) {
     scene.mesh.groups[g].sides = sides == "front" ? 1 : sides == "back" ? -1 : 0;
+    scene.mesh.groups[g].material = slot;
+  }
 }
 
 void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
@@ -463,7 +569,7 @@ void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
     read_builder_entry(r, s, *builder, scene);
     return;
   }
-  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group", "accept", "sides"});
+  r.check_keys(s, {"shape", "points", "file", "radius", "radii", "group", "accept", "sides", "material"});
   const int group = static_cast<int>(scene.mesh.groups.size());
   const double radius = r.number(s, "radius", kNonNegative, 0.0);
   const toml::node* shape = r.find(s, "shape", false);
@@ -491,7 +597,7 @@ void read_mesh_elements(const Reader& r, const Section& s, Scene& scene) {
 RenderKeys read_render(const Reader& r, const Section& s) {
   r.check_keys(s, {"size", "color_by", "range", "pattern", "overlay", "antialias", "shadows", "title", "mesh_opacity",
                    "mesh_glass", "background", "force_network", "force_scale", "value", "value_name",
-                   "frame_interval", "max_time", "max_frame", "max_count"});
+                   "material_names", "frame_interval", "max_time", "max_frame", "max_count"});
   RenderKeys k;
   if (const toml::node* n = r.find(s, "size", false)) {
     const toml::array* a = n->as_array();
@@ -505,7 +611,7 @@ RenderKeys read_render(const Reader& r, const Section& s) {
     }
     k.size = size;
   }
-  k.color_by = choice(r, s, "color_by", {"id", "radius", "speed", "none", "force", "species", "value"}, k.color_by);
+  k.color_by = choice(r, s, "color_by", {"id", "radius", "speed", "none", "force", "species", "value", "material"}, k.color_by);
   if (const toml::node* n = r.find(s, "range", false)) {
     const auto lh = r.numbers<2>(*n, "render.range");
     if (!(lh[0] < lh[1])) r.fail(n, "render.range", "expected [lo, hi] with lo < hi");
@@ -529,6 +635,11 @@ RenderKeys read_render(const Reader& r, const Section& s) {
     k.force_scale = r.number(s, "force_scale", Range{0, 1e300, true, false, "a force > 0, N"}, 1.0);
   k.value = choice(r, s, "value", particle_quantity_names(), k.value);  // the quantities of the CSV columns
   if (const toml::node* n = r.find(s, "value_name", false)) k.value_name = r.string(*n, "render.value_name");
+  if (const toml::node* n = r.find(s, "material_names", false)) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(n, "render.material_names", "expected an array of strings");
+    for (std::size_t i = 0; i < a->size(); ++i) k.material_names.push_back(r.string(*a->get(i), "render.material_names"));
+  }
   if (r.find(s, "frame_interval", false))
     k.frame_interval = r.number(s, "frame_interval", Range{0, 1e300, false, false, ">= 0, s"}, 0.0);
   if (r.find(s, "max_time", false)) k.max_time = r.number(s, "max_time", Range{0, 1e300, false, false, ">= 0, s"}, 0.0);
@@ -595,14 +706,15 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   scene.quick = quick;
 
   const toml::node* particles_file = read_run(r, *table_section(r, root, "run", true), scene);
-  scene.material = read_material(r, *table_section(r, root, "material", true));
+  read_materials(r, root, scene);
+  read_pairs(r, root, scene);
   scene.wall = read_wall(r, table_section(r, root, "wall_material", false), scene.material);
 
-  for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s));
+  for (const Section& s : entries(r, root, "particle")) scene.particles.push_back(read_particle(r, s, scene));
   const std::size_t particle_entries = scene.particles.size();
   if (particles_file) read_particles_file(r, *particles_file, scene);
   for (const Section& s : entries(r, root, "spawn")) {
-    scene.spawns.push_back(read_spawn(r, s));
+    scene.spawns.push_back(read_spawn(r, s, scene));
     for (std::size_t k = 0; k + 1 < scene.spawns.size(); ++k)
       if (scene.spawns[k].name == scene.spawns.back().name)
         r.fail(s.table.get("name"), s.name + ".name", "duplicate spawn name '" + scene.spawns[k].name + "'");

@@ -22,6 +22,7 @@ struct SpawnSpec {
   int rate = 100;                // insertion attempts per step
   std::uint64_t seed = 1;
   std::uint32_t species = 0;     // of every particle it places, 0..255
+  std::uint32_t material = 0;    // of every particle it places: index into the scene's materials
 };
 
 // [camera], optional, every key optional (docs/rendering.md). Without a
@@ -49,6 +50,7 @@ struct RenderKeys {
   std::optional<double> force_scale;            // N drawn at full width; omitted: from the scene's weights
   std::string value = "z";                      // the per-particle quantity of color_by = "value" (particle_quantity.hpp)
   std::optional<std::string> value_name;        // colour bar label of color_by = "value"; omitted: the quantity and its unit
+  std::vector<std::string> material_names;      // legend of color_by = "material"; empty: the scene's [[material]] names
   // The overlay's fixed layout (render::OverlayLayout); omitted: from the run.
   std::optional<double> frame_interval, max_time;
   std::optional<long long> max_frame, max_count;
@@ -111,8 +113,16 @@ struct Scene {
   double skin = 0;         // neighbour-list skin, m; 0 = the default (a fraction of the smallest radius)
   unsigned periodic = 0;   // periodic axes of the domain (kPeriodicX | kPeriodicY | kPeriodicZ)
 
-  Material material;       // [material]
+  Material material;       // [material], or the first [[material]] (material 0)
   Material wall;           // [wall_material]; young = infinity when omitted (rigid)
+  // [[material]] entries in file order (entry k is material k) with their
+  // names; both empty for a scene of one [material]. A particle's material
+  // is ParticleRow::material, a spawn's SpawnSpec::material, a mesh group's
+  // MeshGroup::material (0: [wall_material], m + 1: material m).
+  std::vector<Material> materials;
+  std::vector<std::string> material_names;
+  std::vector<PairOverride> pair_overrides;  // [[pair]]: indices into materials
+  std::size_t material_count() const { return materials.empty() ? 1 : materials.size(); }
 
   ParticleTable particles;  // [[particle]] entries, then the particles_file rows
   std::vector<SpawnSpec> spawns;

@@ -114,8 +114,13 @@ class Reader {
     try {
       root = toml::parse(text, file_);
     } catch (const toml::parse_error& e) {
-      throw InputError(file_ + ":" + std::to_string(e.source().begin.line) +
-                       ": TOML syntax error: " + one_line(e.description()));
+      const std::string line = file_ + ":" + std::to_string(e.source().begin.line);
+      const std::string what = one_line(e.description());
+      // One [material] and [[material]] entries: TOML's own words say "redefine".
+      if (what.find("redefine existing") != std::string::npos && what.find("'material'") != std::string::npos)
+        throw InputError(line + ": material: both [material] and [[material]]: expected either one [material] "
+                                "table or named [[material]] entries");
+      throw InputError(line + ": TOML syntax error: " + what);
     }
     if (root.empty()) throw InputError(file_ + ": the file is empty: expected at least [run] and [material]");
     return root;

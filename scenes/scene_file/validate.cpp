@@ -147,22 +147,69 @@ void check_effects(const Reader& r, const toml::table& root, const Scene& scene)
              "particles); add \"rotation\" or remove \"" + effect_name(e) + "\"");
 }
 
-// A coefficient written in [material] for an effect that is off does nothing:
-// one warning each (not an error: the accuracy study switches effects off
-// with --set run.effects=... on scenes that set them).
+// A coefficient written in [material], a [[material]] or a [[pair]] for an
+// effect that is off does nothing: one warning each (not an error: the
+// accuracy study switches effects off with --set run.effects=... on scenes
+// that set them).
 void warn_unused_coefficients(const Reader& r, const toml::table& root, Scene& scene) {
   const unsigned e = scene.effects;
-  auto warn = [&](const char* key, const char* effect, bool unused) {
-    const toml::node* n = key_node(root, "material", key);
-    if (!n || !unused) return;
-    scene.warnings.push_back(r.where(n) + ": material." + key + ": set, but " + effect +
-                             " is off (not in run.effects): it has no effect");
+  // t: the table, name: "material", "material[1]", "pair[0]"; fluid: its
+  // viscosity is the fluid's ([material], material[0]: check_materials warns of the others').
+  auto warn_table = [&](const toml::table& t, const std::string& name, bool material, bool fluid) {
+    auto warn = [&](const char* key, const char* effect, bool unused) {
+      const toml::node* n = t.get(key);
+      if (!n || !unused) return;
+      scene.warnings.push_back(r.where(n) + ": " + name + "." + key + ": set, but " + effect +
+                               " is off (not in run.effects): it has no effect");
+    };
+    warn("rolling_friction", "rolling", !(e & kRolling));
+    warn("twisting_friction", "twisting", !(e & kTwisting));
+    // Without its own key, a material's twisting friction is 2/3 of its sliding friction.
+    warn("sliding_friction", "sliding", !(e & kSliding) && (!material || !(e & kTwisting) || t.get("twisting_friction")));
+    if (fluid) {
+      const toml::node* v = t.get("viscosity");
+      if (v && v->value_or(0.0) > 0) warn("viscosity", "drag", !(e & kDrag));
+    }
   };
-  warn("rolling_friction", "rolling", !(e & kRolling));
-  warn("twisting_friction", "twisting", !(e & kTwisting));
-  // Without its own key, twisting friction is 2/3 of the sliding friction.
-  warn("sliding_friction", "sliding", !(e & kSliding) && (!(e & kTwisting) || key_node(root, "material", "twisting_friction")));
-  if (scene.material.viscosity > 0) warn("viscosity", "drag", !(e & kDrag));
+  const toml::node* m = root.get("material");
+  if (const toml::table* t = m ? m->as_table() : nullptr) warn_table(*t, "material", true, true);
+  if (const toml::array* a = m ? m->as_array() : nullptr)
+    for (std::size_t k = 0; k < a->size(); ++k) warn_table(*a->get(k)->as_table(), "material[" + std::to_string(k) + "]", true, k == 0);
+  if (const toml::node* p = root.get("pair"))
+    for (std::size_t k = 0; k < p->as_array()->size(); ++k)
+      warn_table(*p->as_array()->get(k)->as_table(), "pair[" + std::to_string(k) + "]", false, false);
+}
+
+// Several materials: each particles_file row of one the scene has; and the
+// warnings of what a material sets that the run does not use (the viscosity
+// of any but the first: the fluid is the first's; a material nothing is made of).
+void check_materials(const Reader& r, const toml::table& root, const ParticleNames& names, Scene& scene) {
+  const std::size_t count = scene.material_count();
+  for (std::size_t i = names.entries; i < scene.particles.size(); ++i)
+    if (scene.particles[i].material >= count)
+      names.fail(i, "material",
+                 "material " + std::to_string(scene.particles[i].material) + ", but the scene has " +
+                     (scene.materials.empty() ? std::string("one material ([material]): expected 0")
+                                              : std::to_string(count) + " materials (" + join(scene.material_names) +
+                                                    "): expected 0.." + std::to_string(count - 1)));
+  if (scene.materials.empty()) return;
+  std::vector<bool> used(count, false);
+  for (const ParticleRow& p : scene.particles) used[p.material] = true;
+  for (const SpawnSpec& s : scene.spawns) used[s.material] = true;
+  for (const MeshGroup& g : scene.mesh.groups)
+    if (g.material > 0) used[g.material - 1u] = true;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string name = "material[" + std::to_string(k) + "]";
+    const toml::node* at = entry_node(root, "material", k, "name");
+    if (!used[k])
+      scene.warnings.push_back(r.where(at) + ": " + name + ": no particle, spawn or mesh is of material '" +
+                               scene.material_names[k] + "': it has no effect");
+    const toml::table* t = root.get("material")->as_array()->get(k)->as_table();
+    const toml::node* v = t->get("viscosity");
+    if (k > 0 && v && scene.materials[k].viscosity != scene.materials[0].viscosity)
+      scene.warnings.push_back(r.where(v) + ": " + name + ".viscosity: set, but the fluid around every particle is "
+                               "that of the first [[material]] (material[0].viscosity): it has no effect");
+  }
 }
 
 // --- deep initial overlaps ---
@@ -332,6 +379,7 @@ void validate_scene(const Reader& r, const toml::table& root, Scene& scene, std:
   check_spawns(r, root, scene);
   check_periodic(r, root, scene);
   check_overlaps(names, scene);
+  check_materials(r, root, names, scene);
   warn_unused_coefficients(r, root, scene);
 }
 
