@@ -16,13 +16,31 @@ namespace tinydem {
 
 constexpr int kBatch = 32;  // pairs per batch: with the wall batch and the rotation lanes it stays in L1
 
+// The law of each lane, a field per array, for batches of pairs whose laws
+// differ (several materials): read lane by lane, the vectorised loop loads
+// each field of consecutive lanes at once, where looking each lane's law
+// up in the table would gather it field by field.
+struct LawLanes {
+  double E_eff[kBatch], G_eff[kBatch], beta[kBatch], shear_damping[kBatch];
+  double mu_s[kBatch], mu_r[kBatch], mu_t[kBatch], F_n_min[kBatch], adhesion[kBatch];
+  void set(int l, const ContactLaw& law) {
+    E_eff[l] = law.E_eff, G_eff[l] = law.G_eff, beta[l] = law.beta, shear_damping[l] = law.shear_damping;
+    mu_s[l] = law.mu_s, mu_r[l] = law.mu_r, mu_t[l] = law.mu_t, F_n_min[l] = law.F_n_min, adhesion[l] = law.adhesion;
+  }
+  ContactLaw get(int l) const {
+    ContactLaw law;
+    law.E_eff = E_eff[l], law.G_eff = G_eff[l], law.beta = beta[l], law.shear_damping = shear_damping[l];
+    law.mu_s = mu_s[l], law.mu_r = mu_r[l], law.mu_t = mu_t[l], law.F_n_min = F_n_min[l], law.adhesion = adhesion[l];
+    return law;
+  }
+};
+
 struct PairBatch {
   static constexpr bool kPairs = true;  // two bodies: T_j too
   int count = 0;
   // where each pair came from, for the scatter
   std::uint32_t k[kBatch], i[kBatch], j[kBatch];
   std::uint32_t deferred[kBatch];  // where the reaction on j goes (StepMachinery::deferred_F), kNoIndex: straight to j
-  std::uint32_t law[kBatch];  // with a table of laws: the pair's entry in it (m_i M + m_j)
   // in: d = x_i - x_j, |d|^2, radii, inverse masses, v_i - v_j, w_i, w_j
   Lanes3<kBatch> d, dv, w_i, w_j;
   double dist2[kBatch], R_i[kBatch], R_j[kBatch], inv_m_i[kBatch], inv_m_j[kBatch];
@@ -31,6 +49,10 @@ struct PairBatch {
   double u_t[kBatch];
   // out: what i receives (F, T_i) and what j receives (-F, T_j)
   Lanes3<kBatch> F, T_i, T_j;
+  // with a table of laws: the pair's entry in it (m_i M + m_j), and its
+  // law, copied from the table by contact_forces
+  std::uint32_t law[kBatch];
+  LawLanes laws;
 };
 
 // Where the lanes of a PairBatch read their state: the particle arrays, by
@@ -40,7 +62,9 @@ struct PairSources {
   const double *R, *inv_m;
   const Vec3 *u_s, *u_r;
   const double* u_t;
-  const std::uint8_t* material;  // each particle's material, and how many there are (for a table of laws)
+  // With a table of laws: each particle's material, and how many there are
+  // (the law of materials a, b is entry a M + b).
+  const std::uint8_t* material;
   std::uint32_t materials;
 };
 
@@ -112,33 +136,41 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
 // slip[l] set where a lane would slip (its outputs are then to be redone).
 // flatten: everything the law calls is inlined, however many instantiations
 // share the translation unit (a call left in the loop stops vectorisation).
-// kTable: each lane takes its law from the table laws by its entry b.law[l];
-// otherwise every lane takes laws[0], the one law.
+// kTable: each lane takes its own law (b.laws); otherwise every lane takes
+// law, the one law.
 template <class EffectSet, bool kTable, bool kAssumeSticking>
-[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw* laws, double dt,
+[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt,
                                            [[maybe_unused]] int* slip) {
   const Vec3 fallback_n{0, 0, 1};
   const int count = b.count;  // a local: the stores to slip cannot change it
   for (int l = 0; l < count; ++l) {
     const ContactGeometry g = contact_geometry<Partner::Sphere>(b.d.get(l), b.dist2[l], b.R_i[l], b.R_j[l],
                                                                 b.inv_m_i[l], b.inv_m_j[l], fallback_n);
-    const ContactLaw& law = kTable ? laws[b.law[l]] : laws[0];
-    const bool slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, law, dt);
+    bool slipping;
+    if constexpr (kTable)
+      slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, b.laws.get(l), dt);
+    else
+      slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, law, dt);
     if constexpr (kAssumeSticking) slip[l] = slipping;
   }
 }
 
 // The law over a batch: every pair first as if it sticks, then the pairs
 // that slip again with their Coulomb limits, gathered into a batch of their
-// own (so that it vectorises too). kTable and laws as in contact_lanes:
-// which of the two is decided per batch, never per pair.
+// own (so that it vectorises too). kTable: laws is the table of laws, and
+// each lane's law is copied from it by the lane's entry b.law[l] into b.laws
+// first; otherwise every lane takes laws[0], the one law. Which of the two
+// is decided per batch, never per pair.
 template <class EffectSet, bool kTable>
 inline void contact_forces(PairBatch& b, const ContactLaw* laws, double dt) {
+  if constexpr (kTable)
+    for (int l = 0; l < b.count; ++l) b.laws.set(l, laws[b.law[l]]);
+  const ContactLaw& law = laws[0];
   if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
-    contact_lanes<EffectSet, kTable, false>(b, laws, dt, nullptr);
+    contact_lanes<EffectSet, kTable, false>(b, law, dt, nullptr);
   } else {
     int slip[kBatch];
-    contact_lanes<EffectSet, kTable, true>(b, laws, dt, slip);
+    contact_lanes<EffectSet, kTable, true>(b, law, dt, slip);
     int slipping = 0;
     for (int l = 0; l < b.count; ++l) slipping += slip[l];
     if (slipping == 0) return;
@@ -159,9 +191,9 @@ inline void contact_forces(PairBatch& b, const ContactLaw* laws, double dt) {
       if constexpr (EffectSet::sliding) s.u_s.set(m, b.u_s.get(l));
       if constexpr (EffectSet::rolling) s.u_r.set(m, b.u_r.get(l));
       if constexpr (EffectSet::twisting) s.u_t[m] = b.u_t[l];
-      if constexpr (kTable) s.law[m] = b.law[l];
+      if constexpr (kTable) s.laws.set(m, b.laws.get(l));
     }
-    contact_lanes<EffectSet, kTable, false>(s, laws, dt, nullptr);
+    contact_lanes<EffectSet, kTable, false>(s, law, dt, nullptr);
     for (int m = 0; m < s.count; ++m) {
       const int l = from[m];
       b.F.set(l, s.F.get(m));

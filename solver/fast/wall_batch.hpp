@@ -22,6 +22,7 @@ struct WallBatch {
   int count = 0;
   std::uint32_t i[kBatch], k[kBatch];  // particle and its mesh pair-list entry
   std::uint32_t law[kBatch];  // with a table of laws: the touch's entry in it (m_i (M + 1) + the group's slot)
+  LawLanes laws;              // and its law, copied from the table by wall_forces
   // in: the resolved geometry, v_i - v_wall, w_i, w_wall
   Lanes3<kBatch> n, dv, w_i, w_j;
   double delta[kBatch], r_i[kBatch], r_j[kBatch], R_eff[kBatch], R_roll[kBatch], m_eff[kBatch];
@@ -60,22 +61,32 @@ struct WallBatch {
 };
 
 // The law over the batch: every touch as if it sticks, then the few that
-// slip again, one by one, with their Coulomb limits. kTable: each lane
-// takes its law from the table laws by its entry b.law[l]; otherwise every
-// lane takes laws[0], the one law.
+// slip again, one by one, with their Coulomb limits. kTable: laws is the
+// table of wall laws, each lane's law is copied from it by the lane's entry
+// b.law[l] into b.laws first (the law loops then load each field of
+// consecutive lanes at once); otherwise every lane takes laws[0], the one law.
 template <class EffectSet, bool kTable>
 [[gnu::flatten]] inline void wall_forces(WallBatch& b, const ContactLaw* laws, double dt) {
-  const int count = b.count;
-  auto law_of = [&]([[maybe_unused]] int l) -> const ContactLaw& { return kTable ? laws[b.law[l]] : laws[0]; };
-  if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
-    for (int l = 0; l < count; ++l) law_lane<EffectSet, false>(b, l, b.geometry(l), law_of(l), dt);
+  // law_of(l): lane l's law, the one law or the lane's own.
+  auto passes = [&](auto law_of) {
+    const int count = b.count;
+    if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
+      for (int l = 0; l < count; ++l) law_lane<EffectSet, false>(b, l, b.geometry(l), law_of(l), dt);
+    } else {
+      int slip[kBatch], slipping = 0;
+      for (int l = 0; l < count; ++l) slip[l] = law_lane<EffectSet, true>(b, l, b.geometry(l), law_of(l), dt);
+      for (int l = 0; l < count; ++l) slipping += slip[l];
+      if (slipping == 0) return;
+      for (int l = 0; l < count; ++l)
+        if (slip[l]) law_lane<EffectSet, false>(b, l, b.geometry(l), law_of(l), dt);
+    }
+  };
+  if constexpr (kTable) {
+    for (int l = 0; l < b.count; ++l) b.laws.set(l, laws[b.law[l]]);
+    passes([&](int l) { return b.laws.get(l); });
   } else {
-    int slip[kBatch], slipping = 0;
-    for (int l = 0; l < count; ++l) slip[l] = law_lane<EffectSet, true>(b, l, b.geometry(l), law_of(l), dt);
-    for (int l = 0; l < count; ++l) slipping += slip[l];
-    if (slipping == 0) return;
-    for (int l = 0; l < count; ++l)
-      if (slip[l]) law_lane<EffectSet, false>(b, l, b.geometry(l), law_of(l), dt);
+    const ContactLaw& law = laws[0];
+    passes([&](int) -> const ContactLaw& { return law; });
   }
 }
 
