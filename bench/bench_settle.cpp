@@ -13,6 +13,8 @@
 //     --no-orientation  do not track the spheres' orientations (WorldConfig::orientation = false), as
 //                       LIGGGHTS' fix nve/sphere does not
 //     --seed N          the seed of the horizontal velocities (default 1)
+//     --materials N     N materials of the same values, sphere k of material k mod N: the same
+//                       results, through the table of laws of several materials (its cost alone)
 //     --at-rest         no velocities: the spheres fall as columns, one contact each (a degenerate bed)
 //     --from CSV LX LY LZ  the particles of a tinydem CSV frame (x, R, v, w; a poured bed,
 //                       bench/pour_bed.sh) in a box of walls from 0 to LX, LY, LZ instead of the lattice
@@ -56,7 +58,7 @@ Element rect(const Vec3& v0, const Vec3& v1, const Vec3& v3) {
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "bench_settle: %s\nusage: bench_settle [nx ny nz] [steps] [--effects LIST] [--poly RMIN RMAX] "
-                       "[--dt S] [--seed N] [--at-rest] [--from CSV LX LY LZ] [--plain] [--no-orientation] [--liggghts DIR]\n", why);
+                       "[--dt S] [--seed N] [--materials N] [--at-rest] [--from CSV LX LY LZ] [--plain] [--no-orientation] [--liggghts DIR]\n", why);
   std::exit(2);
 }
 
@@ -176,6 +178,7 @@ int main(int argc, char** argv) {
   std::string liggghts_dir, from;
   std::uint64_t seed = 1;
   bool at_rest = false;
+  int materials = 1;
   Vec3 box;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -190,6 +193,9 @@ int main(int argc, char** argv) {
       if (!(dt > 0)) usage("--dt needs a positive step");
     } else if (arg == "--seed" && a + 1 < argc) {
       seed = std::strtoull(argv[++a], nullptr, 10);
+    } else if (arg == "--materials" && a + 1 < argc) {
+      materials = std::atoi(argv[++a]);
+      if (materials < 1 || materials > int(kMaxMaterials)) usage("--materials needs 1 to 32");
     } else if (arg == "--at-rest") {
       at_rest = true;
     } else if (arg == "--from" && a + 4 < argc) {
@@ -234,6 +240,7 @@ int main(int argc, char** argv) {
   if (effects & kDrag) c.material.viscosity = 1e-3;  // water
   c.wall = c.material;
   c.wall.young = std::numeric_limits<double>::infinity();
+  if (materials > 1) c.materials.assign(std::size_t(materials), c.material);
   c.dt = dt;
   c.effects = effects;
   c.batched = batched;
@@ -253,13 +260,14 @@ int main(int argc, char** argv) {
   World w(c, mesh);
   std::size_t index = 0;
   if (!from.empty()) {
-    for (const Row& r : rows) w.add_particle(r.x, r.R, r.v, r.w);
+    for (const Row& r : rows) w.add_particle(r.x, r.R, r.v, r.w, {}, 0, unsigned(index++ % unsigned(materials)));
   } else {
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i, ++index)
           w.add_particle({(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
-                         radius_of(index, r_min, r_max), at_rest ? Vec3{} : jitter_of(index, seed));
+                         radius_of(index, r_min, r_max), at_rest ? Vec3{} : jitter_of(index, seed), {}, {}, 0,
+                         unsigned(index % unsigned(materials)));
   }
   w.prepare();  // the first list build (and the skin) before the clock starts
   if (!liggghts_dir.empty()) {

@@ -31,7 +31,8 @@
 #     once with one frame, and with 640x360 pictures, plain (no orientations)
 #     and checkered (tracked), beside bench_settle on the same bed, 1 thread;
 #   - tinydem alone: the cost of each effect (all on, then rolling,
-#     twisting, rotation, drag, sliding, orientation off in turn), time per particle-step
+#     twisting, rotation, drag, sliding, orientation off in turn, and all on
+#     with two materials of the same values: the table of laws alone), time per particle-step
 #     from 1,000 to 100,000 spheres, the 2-thread speed-up and the peak
 #     resident set per particle at 100,000;
 #   - once per repeat, tinydem's 2-thread speed-up at 100,000 spheres from
@@ -254,6 +255,7 @@ else
       tinydem "effects-all-but-$off" 1 20 20 25 --effects "$fx"
     done
     tinydem "effects-all-but-orientation" 1 20 20 25 --effects "$all" --no-orientation
+    tinydem "effects-all-with-2-materials" 1 20 20 25 --effects "$all" --materials 2
     tinydem "size-1k" 1 10 10 10 --no-orientation
     tinydem "size-30k" 1 30 30 33 --no-orientation
   done
