@@ -405,6 +405,15 @@ TEST_CASE("export: a feature LIGGGHTS has no counterpart for is one line, exit 2
                        {"mesh group 'bump'", "cannot be exported to LIGGGHTS"});
   CHECK(!fs::exists(dir));
   check_one_line_error(run_tinydem({"export", t.write("ok.toml", kScene)}, t.dir), 2, {"--liggghts"});
+
+  // Cohesion: LIGGGHTS has no DMT law.
+  std::string sticky = kScene;
+  sticky.replace(sticky.find("effects = [\"rotation\", \"sliding\", \"rolling\"]"), 44,
+                 "effects = [\"rotation\", \"sliding\", \"rolling\", \"cohesion\"]");
+  sticky.replace(sticky.find("rolling_friction = 0.08"), 23, "rolling_friction = 0.08\nsurface_energy = 0.05");
+  check_one_line_error(run_tinydem({"export", t.write("sticky.toml", sticky), "--liggghts", dir}, t.dir), 2,
+                       {"sticky.toml", "effect cohesion", "cannot be exported to LIGGGHTS"});
+  CHECK(!fs::exists(dir));
 }
 
 TEST_CASE("scene export: every built-in scene exports, the differences printed and in DIR/README", "[export]") {

@@ -13,10 +13,12 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "solver/effects.hpp"
 #include "solver/material.hpp"
 #include "scenes/export/frame_meshes.hpp"
+#include "scenes/export/pair_coefficients.hpp"
 #include "scenes/export/spawn_placement.hpp"
 #include "scenes/export/stl.hpp"
 #include "scenes/files/atomic_file.hpp"
@@ -126,7 +128,11 @@ void check_exportable(const Scene& s) {
       refuse(s, "event move of '" + s.group_names[e.group] + "'",
              "a turn about a moving centre (LIGGGHTS' move/mesh turns about a fixed origin); move and turn in "
              "separate events");
-  if ((s.effects & kRolling) && s.material.rolling_friction > 1)
+  bool sticky = s.material.surface_energy > 0 || s.wall.surface_energy > 0;
+  for (const Material& m : s.materials) sticky = sticky || m.surface_energy > 0;
+  if ((s.effects & kCohesion) && sticky)
+    refuse(s, "effect cohesion", "LIGGGHTS has no DMT adhesion (its sjkr cohesion is another law)");
+  if ((s.effects & kRolling) && s.materials.empty() && s.material.rolling_friction > 1)
     refuse(s, "material.rolling_friction", "LIGGGHTS' epsd3 model needs rolling_friction <= 1");
 }
 
@@ -199,6 +205,18 @@ class Deck {
   std::string model() const {
     return std::string("model hertz tangential history") + (rolling_ ? " rolling_friction epsd3" : "");
   }
+  // Atom types: 1 to M the particle materials (material m is type m + 1),
+  // then one type per wall slot a mesh group with elements is of, slot 0
+  // ([wall_material]) always, so that a scene of one material has types 1 and 2.
+  void atom_types();
+  unsigned slot_type(unsigned slot) const;
+  unsigned types() const { return unsigned(materials_ + wall_slots_.size()); }
+  bool particle_type(unsigned t) const { return t <= materials_; }
+  // The coefficients of a pair of types (1-based). Two wall types never
+  // touch (their frozen points are excluded from each other): a slot is
+  // taken for the material it is of, [wall_material] for material 0.
+  PairCoefficients coefficients(unsigned i, unsigned j) const;
+  std::string type_list(const std::set<unsigned>& t) const;
   void header();
   void materials();
   void data_file();
@@ -220,7 +238,54 @@ class Deck {
   bool walls_defined_ = false;
   bool switched_ = false;      // an event removed or added a group
   std::vector<Vec3> centre_;  // per group: the point it turns about, as events move it
+  unsigned materials_ = 1;            // M, the particle types
+  std::vector<unsigned> wall_slots_;  // wall_slots_[k]: the wall slot of type M + 1 + k
+  bool one_material_ = true;          // types 1 and 2: the deck's words as for one material
+  std::set<unsigned> used_materials_;  // of the particles and spawns
+  std::vector<std::pair<unsigned, unsigned>> touching_;  // type pairs (i <= j) that may touch
+  std::set<unsigned> bump_types_;     // of the mesh's points in the data file
 };
+
+void Deck::atom_types() {
+  materials_ = unsigned(s_.material_count());
+  wall_slots_.assign(1, 0);
+  std::set<unsigned> slots;
+  for (std::size_t g = 0; g < use_.size(); ++g)
+    if (use_[g].triangles > 0 || use_[g].points > 0) slots.insert(s_.mesh.groups[g].material);
+  for (unsigned slot : slots)
+    if (slot > 0) wall_slots_.push_back(slot);
+  one_material_ = types() == 2;
+  for (const ParticleRow& p : s_.particles) used_materials_.insert(p.material);
+  for (const SpawnSpec& sp : s_.spawns) used_materials_.insert(sp.material);
+  touching_.clear();
+  for (unsigned a : used_materials_) {
+    for (unsigned b : used_materials_)
+      if (b >= a) touching_.emplace_back(a + 1, b + 1);
+    for (unsigned slot : slots) touching_.emplace_back(a + 1, slot_type(slot));
+  }
+}
+
+unsigned Deck::slot_type(unsigned slot) const {
+  for (std::size_t k = 0; k < wall_slots_.size(); ++k)
+    if (wall_slots_[k] == slot) return unsigned(materials_ + 1 + k);
+  throw std::logic_error("liggghts_deck: a wall slot without a type");
+}
+
+PairCoefficients Deck::coefficients(unsigned i, unsigned j) const {
+  if (i > j) std::swap(i, j);
+  if (particle_type(j)) return pair_coefficients(s_, i - 1, j - 1);
+  const unsigned sj = wall_slots_[j - materials_ - 1];
+  if (particle_type(i)) return wall_coefficients(s_, i - 1, sj);
+  const unsigned si = wall_slots_[i - materials_ - 1];
+  if (si == 0) return wall_coefficients(s_, sj == 0 ? 0 : sj - 1, 0);
+  return wall_coefficients(s_, si - 1, sj);
+}
+
+std::string Deck::type_list(const std::set<unsigned>& t) const {
+  std::string out;
+  for (unsigned k : t) out += (out.empty() ? "" : " ") + std::to_string(k);
+  return out;
+}
 
 void Deck::header() {
   comment("LIGGGHTS 3.8 input of the tinydem scene '" + s_.name + "'" + (s_.quick ? " (its quick form)" : "") +
@@ -242,37 +307,115 @@ void Deck::header() {
   double skin = sim_.world().skin();
   if (!(skin > 0)) skin = 0.25 * sim_.estimates().r_min;
   line("neighbor        " + num(skin) + " bin");
-  line(std::string("neigh_modify    delay 0") + (bumps_ ? " exclude type 2 2" : ""));
+  // The frozen points do not touch each other.
+  std::string exclude;
+  for (unsigned a : bump_types_)
+    for (unsigned b : bump_types_)
+      if (b >= a) exclude += " exclude type " + std::to_string(a) + " " + std::to_string(b);
+  line("neigh_modify    delay 0" + exclude);
+}
+
+// The key of a pair's value: the [[pair]] that set it, or the material whose it is (the smaller).
+std::string pair_key(const Scene& s, unsigned a, unsigned b, const PairCoefficients& c, double PairOverride::*set,
+                     double Material::*own, const std::string& key) {
+  if (c.override_index >= 0 && s.pair_overrides[c.override_index].*set >= 0)
+    return "pair[" + std::to_string(c.override_index) + "]." + key;
+  const unsigned m = scene_material(s, b).*own < scene_material(s, a).*own ? b : a;
+  return "material[" + std::to_string(m) + "]." + key;
 }
 
 void Deck::materials() {
   const Material& p = s_.material;
   const Material& w = s_.wall;
-  rolling_ = (s_.effects & kRolling) && (s_.effects & kRotation) && p.rolling_friction > 0;
-  const double e_wall = w.rigid() ? kRigidWallFactor * p.young : w.young;
+  const unsigned T = types();
+  // The pairs of types that touch: their names and keys, for the refusals and the differences.
+  auto pair_name = [&](unsigned i, unsigned j) {
+    auto name = [&](unsigned t) {
+      auto material = [&](unsigned m) {
+        return m < s_.material_names.size() ? "'" + s_.material_names[m] + "'" : std::string("[material]");
+      };
+      if (particle_type(t)) return material(t - 1);
+      const unsigned slot = wall_slots_[t - materials_ - 1];
+      return slot == 0 ? std::string("[wall_material]") : "a mesh of " + material(slot - 1);
+    };
+    return name(i) + " against " + name(j);
+  };
+  auto rolling_key = [&](unsigned i, unsigned j) {
+    const PairCoefficients c = coefficients(i, j);
+    if (!particle_type(j) && wall_slots_[j - materials_ - 1] == 0)
+      return "material[" + std::to_string(i - 1) + "].rolling_friction";
+    const unsigned b = particle_type(j) ? j - 1 : wall_slots_[j - materials_ - 1] - 1;
+    return pair_key(s_, i - 1, b, c, &PairOverride::rolling, &Material::rolling_friction, "rolling_friction");
+  };
+  // epsd3 takes one rollingStiffness: k_r = rollingStiffness k_n mu_r^2 R*^2
+  // is tinydem's k_n R*^2 for one mu_r only (a pair of mu_r = 0 has no
+  // rolling torque whatever its stiffness).
+  double mur = touching_.empty() ? p.rolling_friction : 0;
+  unsigned mur_i = 0, mur_j = 0;
+  for (const auto& [i, j] : touching_) {
+    const double r = coefficients(i, j).rolling;
+    if (!one_material_ && (s_.effects & kRolling) && r > 1)
+      refuse(s_, rolling_key(i, j), "LIGGGHTS' epsd3 model needs rolling_friction <= 1 (" + pair_name(i, j) + ")");
+    if (!(r > 0)) continue;
+    if (mur > 0 && r != mur && (s_.effects & kRolling) && (s_.effects & kRotation))
+      refuse(s_, rolling_key(i, j),
+             "LIGGGHTS' epsd3 model takes one rollingStiffness (k_r = rollingStiffness k_n mu_r^2 R*^2) for every "
+             "pair, so every pair that touches needs the same rolling friction, or 0: " +
+                 fmt("%g for %s, %g for %s", mur, pair_name(mur_i, mur_j).c_str(), r, pair_name(i, j).c_str()));
+    if (!(mur > 0)) mur = r, mur_i = i, mur_j = j;
+  }
+  rolling_ = (s_.effects & kRolling) && (s_.effects & kRotation) && mur > 0;
+  double stiffest = 0, young = 0;
+  for (unsigned m = 0; m < materials_; ++m) stiffest = std::max(stiffest, scene_material(s_, m).young);
+  const double e_wall = w.rigid() ? kRigidWallFactor * stiffest : w.young;
   const double nu_wall = w.rigid() ? p.poisson : w.poisson;
-  const double mu = (s_.effects & kSliding) ? p.sliding_friction : 0.0;
-  comment("materials: type 1 the particles, type 2 the walls (and the mesh's points, as frozen spheres)");
-  line("fix m1 all property/global youngsModulus peratomtype " + num(p.young) + " " + num(e_wall));
-  line("fix m2 all property/global poissonsRatio peratomtype " + num(p.poisson) + " " + num(nu_wall));
-  const std::string e = num(p.restitution);
-  line("fix m3 all property/global coefficientRestitution peratomtypepair 2 " + e + " " + e + " " + e + " " + e);
-  line("fix m4 all property/global coefficientFriction peratomtypepair 2 " + num(mu) + " " + num(mu) + " " +
-       num(mu) + " " + num(mu));
+  std::string youngs, poissons;
+  for (unsigned t = 1; t <= T; ++t) {
+    const unsigned slot = particle_type(t) ? t : wall_slots_[t - materials_ - 1];
+    const bool legacy = !particle_type(t) && slot == 0;
+    young = legacy ? e_wall : scene_material(s_, slot - 1).young;
+    youngs += " " + num(young);
+    poissons += " " + num(legacy ? nu_wall : scene_material(s_, slot - 1).poisson);
+  }
+  // A per-type-pair matrix, row by row.
+  auto matrix = [&](const std::string& fix, const std::string& name, auto value) {
+    std::string l = "fix " + fix + " all property/global " + name + " peratomtypepair " + std::to_string(T);
+    for (unsigned i = 1; i <= T; ++i)
+      for (unsigned j = 1; j <= T; ++j) l += " " + num(value(i, j));
+    line(l);
+  };
+  const bool sliding = s_.effects & kSliding;
+  if (one_material_) {
+    comment("materials: type 1 the particles, type 2 the walls (and the mesh's points, as frozen spheres)");
+  } else {
+    std::string types = "materials: types 1 to " + std::to_string(materials_) + " the particles of each material (";
+    for (unsigned m = 0; m < materials_; ++m)
+      types += (m ? ", " : "") + std::to_string(m + 1) + " '" + s_.material_names[m] + "'";
+    types += "), then the walls (and the mesh's points, as frozen spheres): type " + std::to_string(materials_ + 1) +
+             " [wall_material]";
+    for (std::size_t k = 1; k < wall_slots_.size(); ++k)
+      types += ", " + std::to_string(materials_ + 1 + k) + " meshes of '" + s_.material_names[wall_slots_[k] - 1] + "'";
+    comment(types);
+    comment("restitution and friction of each pair of types by tinydem's rule (docs/physics.md 4.4): the smaller "
+            "of the two, a [[pair]]'s own, a particle's own against [wall_material]");
+  }
+  line("fix m1 all property/global youngsModulus peratomtype" + youngs);
+  line("fix m2 all property/global poissonsRatio peratomtype" + poissons);
+  matrix("m3", "coefficientRestitution", [&](unsigned i, unsigned j) { return coefficients(i, j).restitution; });
+  matrix("m4", "coefficientFriction",
+         [&](unsigned i, unsigned j) { return sliding ? coefficients(i, j).sliding : 0.0; });
   if (rolling_) {
     // epsd3: k_r = rollingStiffness k_n mu_r^2 R*^2; tinydem's rolling spring
     // has k_n R* R_roll (about k_n R*^2): rollingStiffness = 1 / mu_r^2.
     // Its dashpot eta 2 sqrt(I_r k_r) against tinydem's c_n R* R_roll with
     // c_n = beta sqrt(5 m* k_n): eta = beta sqrt(5/1.4) / 2 on a wall (I_r =
     // 1.4 m R^2) and beta sqrt(2.5/0.175) / 8 between equal spheres.
-    const double mur = p.rolling_friction;
-    const double beta = damping_ratio(p.restitution);
-    const double eta_pair = beta * std::sqrt(2.5 / 0.175) / 8, eta_wall = beta * std::sqrt(5 / 1.4) / 2;
-    line("fix m5 all property/global coefficientRollingFriction peratomtypepair 2 " + num(mur) + " " + num(mur) +
-         " " + num(mur) + " " + num(mur));
+    matrix("m5", "coefficientRollingFriction", [&](unsigned i, unsigned j) { return coefficients(i, j).rolling; });
     line("fix m6 all property/global rollingStiffness scalar " + num(1 / (mur * mur)));
-    line("fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 2 " + num(eta_pair) + " " +
-         num(eta_wall) + " " + num(eta_wall) + " " + num(eta_wall));
+    matrix("m7", "coefficientRollingViscousDamping", [&](unsigned i, unsigned j) {
+      const double beta = damping_ratio(coefficients(i, j).restitution);
+      return particle_type(i) && particle_type(j) ? beta * std::sqrt(2.5 / 0.175) / 8 : beta * std::sqrt(5 / 1.4) / 2;
+    });
   }
   comment("the contact model");
   line("pair_style      gran " + model());
@@ -282,7 +425,29 @@ void Deck::materials() {
   if (g > 0) line("fix gravi all gravity " + num(g) + " vector " + vec((1 / g) * s_.gravity));
 
   // The differences that follow from the model.
-  if (s_.effects & kSliding) {
+  if ((s_.effects & kSliding) && !one_material_) {
+    // Over the pairs of particle materials that touch: LIGGGHTS' sqrt(4 G*/E*)
+    // and tinydem's shear damping of the pair's law.
+    double lo = 0, hi = 0, ratio = 0;
+    bool any = false;
+    for (const auto& [i, j] : touching_) {
+      if (!particle_type(j)) continue;
+      const Material &a = scene_material(s_, i - 1), &b = scene_material(s_, j - 1);
+      const double liggghts = std::sqrt(4 * effective_shear(a, b) / effective_young(a, b));
+      const double ours = make_pair_law(a, b).shear_damping;
+      lo = any ? std::min(lo, liggghts) : liggghts;
+      hi = any ? std::max(hi, liggghts) : liggghts;
+      ratio = std::max(ratio, liggghts / ours);
+      any = true;
+    }
+    if (any)
+      differ(fmt("tangential damping: LIGGGHTS' c_t/c_n = sqrt(4 G*/E*) = %.3g to %.3g over the pairs of materials, "
+                 "tinydem's sqrt(G*/(5 E*)) (%.1f times less); LIGGGHTS limits the spring force alone and adds its "
+                 "dashpot, unlimited, while the spring is below the limit: at first touch its friction force exceeds "
+                 "mu |F_n| (docs/physics.md 4.4, 15.2, 15.5; docs/scale-out.md)",
+                 lo, hi, ratio));
+  }
+  if ((s_.effects & kSliding) && one_material_) {
     const double liggghts = std::sqrt(4 * effective_shear(p, p) / effective_young(p, p));
     const double ours = shear_damping_factor(p.poisson);
     differ(fmt("tangential damping: LIGGGHTS' c_t/c_n = sqrt(4 G*/E*) = %.3g, tinydem's sqrt((1-nu)/(10(2-nu))) = "
@@ -295,13 +460,29 @@ void Deck::materials() {
     differ("rolling: epsd3 with tinydem's stiffness (k_n R*^2) and damping, but its dashpot is off while the "
            "torque is at its limit mu_r R* |F_n|, and its history is a torque, not a spring turned with the "
            "contact (docs/physics.md 7, 15.6)");
-  if ((s_.effects & kRolling) && !rolling_ && p.rolling_friction > 0)
+  if ((s_.effects & kRolling) && !rolling_ && mur > 0)
     differ("rolling: the effect needs rotation in tinydem too; left out");
-  if (s_.effects & kTwisting)
+  if ((s_.effects & kTwisting) && one_material_)
     differ(fmt("twisting friction (mu_t = %g): LIGGGHTS has none; left out", p.twisting_friction));
-  if (w.rigid())
+  if ((s_.effects & kTwisting) && !one_material_) {
+    double lo = p.twisting_friction, hi = lo;
+    for (std::size_t k = 0; k < touching_.size(); ++k) {
+      const double t = coefficients(touching_[k].first, touching_[k].second).twisting;
+      lo = k ? std::min(lo, t) : t;
+      hi = k ? std::max(hi, t) : t;
+    }
+    differ(lo == hi ? fmt("twisting friction (mu_t = %g): LIGGGHTS has none; left out", lo)
+                    : fmt("twisting friction (mu_t = %g to %g over the pairs): LIGGGHTS has none; left out", lo, hi));
+  }
+  if (w.rigid() && one_material_)
     differ(fmt("walls: rigid in tinydem; LIGGGHTS needs a modulus: E = %g (1000 times the particles'), E* 0.1%% "
                "lower",
+               e_wall));
+  bool legacy_walls = false;  // some mesh of [wall_material]
+  for (const auto& [i, j] : touching_) legacy_walls |= j == materials_ + 1;
+  if (w.rigid() && !one_material_ && legacy_walls)
+    differ(fmt("walls: [wall_material] is rigid in tinydem; LIGGGHTS needs a modulus: E = %g (1000 times the "
+               "stiffest particles'), E* at most 0.1%% lower",
                e_wall));
   if (s_.effects & kRotation)
     differ("orientation: LIGGGHTS' fix nve/sphere does not track it; the dump has none, and tinydem render draws "
@@ -311,7 +492,10 @@ void Deck::materials() {
 }
 
 void Deck::data_file() {
-  std::string d = "tinydem scene " + s_.name + ": the particles (type 1) and the mesh's points (type 2, frozen)\n\n";
+  std::string d = "tinydem scene " + s_.name +
+                  (one_material_ ? ": the particles (type 1) and the mesh's points (type 2, frozen)\n\n"
+                                 : ": the particles (types 1 to " + std::to_string(materials_) +
+                                       ", by material) and the mesh's points (their mesh's type, frozen)\n\n");
   std::vector<const Element*> points;
   // Along a periodic axis the mesh extends past the faces with copies of
   // itself (docs/scene-format.md): LIGGGHTS makes those images itself, and
@@ -324,18 +508,24 @@ void Deck::data_file() {
   for (const Element& e : s_.mesh.elements)
     if (e.shape == Shape::Point && inside_period(e.v[0])) points.push_back(&e);
   bumps_ = !points.empty();
+  bump_types_.clear();
+  for (const Element* e : points) bump_types_.insert(slot_type(s_.mesh.groups[e->group].material));
+  // Frozen spheres 1000 times as heavy as a particle of the heaviest material.
+  double densest = 0;
+  for (unsigned m = 0; m < materials_; ++m) densest = std::max(densest, scene_material(s_, m).density);
   const std::size_t n = s_.particles.size() + points.size();
-  d += fmt("%zu atoms\n2 atom types\n\n", n);
+  d += fmt("%zu atoms\n%u atom types\n\n", n, types());
   d += fmt("%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n", s_.domain.lo.x, s_.domain.hi.x,
            s_.domain.lo.y, s_.domain.hi.y, s_.domain.lo.z, s_.domain.hi.z);
   if (n > 0) {
     d += "\nAtoms\n\n";
     std::size_t id = 0;
     for (const ParticleRow& p : s_.particles)
-      d += fmt("%zu 1 %.17g %.17g %.17g %.17g %.17g\n", ++id, 2 * p.R, s_.material.density, p.x.x, p.x.y, p.x.z);
+      d += fmt("%zu %u %.17g %.17g %.17g %.17g %.17g\n", ++id, unsigned(p.material + 1), 2 * p.R,
+               scene_material(s_, p.material).density, p.x.x, p.x.y, p.x.z);
     for (const Element* e : points)
-      d += fmt("%zu 2 %.17g %.17g %.17g %.17g %.17g\n", ++id, 2 * e->radius, kFrozenDensityFactor * s_.material.density,
-               e->v[0].x, e->v[0].y, e->v[0].z);
+      d += fmt("%zu %u %.17g %.17g %.17g %.17g %.17g\n", ++id, slot_type(s_.mesh.groups[e->group].material),
+               2 * e->radius, kFrozenDensityFactor * densest, e->v[0].x, e->v[0].y, e->v[0].z);
     d += "\nVelocities\n\n";
     id = 0;
     for (const ParticleRow& p : s_.particles)
@@ -372,7 +562,8 @@ void Deck::meshes() {
     const std::vector<StlTriangle> tris = group_triangles(s_.mesh, int(g));
     out_.files.push_back({file, stl_text(s_.group_names[g], tris)});
     // Rails and long tracks have slivers of triangles: accept them.
-    line("fix " + liggghts_id(s_, int(g)) + " all mesh/surface file " + file + " type 2 curvature_tolerant yes");
+    line("fix " + liggghts_id(s_, int(g)) + " all mesh/surface file " + file + " type " +
+         std::to_string(slot_type(s_.mesh.groups[g].material)) + " curvature_tolerant yes");
   }
   present_.assign(use_.size(), false);
   for (std::size_t g = 0; g < use_.size(); ++g) present_[g] = use_[g].triangles > 0 && s_.mesh.groups[g].active;
@@ -431,7 +622,8 @@ void Deck::spawn_fix(int k, long long start) {
   for (std::size_t j = 0; j < r.size(); ++j) {
     const std::string t = "pt" + id + "_" + std::to_string(j);
     line("fix " + t + " all particletemplate/sphere " + std::to_string(primes_.next()) +
-         " atom_type 1 density constant " + num(s_.material.density) + " radius constant " + num(r[j].r));
+         " atom_type " + std::to_string(sp.material + 1) + " density constant " +
+         num(scene_material(s_, sp.material).density) + " radius constant " + num(r[j].r));
     dist += " " + t + " " + num(r[j].share);
   }
   line(dist);
@@ -493,7 +685,7 @@ void Deck::events_and_runs() {
   comment("integration (the mesh's points stay where they are), output");
   line(std::string("fix integr all ") + ((s_.effects & kRotation) ? "nve/sphere" : "nve"));
   if (bumps_) {
-    line("group bumps type 2");
+    line("group bumps type " + type_list(bump_types_));
     line("fix frozen bumps freeze");
   }
   line("thermo_style    custom step atoms ke");
@@ -502,7 +694,9 @@ void Deck::events_and_runs() {
   comment("one dump per frame, tinydem's CSV columns but the orientation: id x y z R v w");
   line("dump dmp all custom " + std::to_string(out_.steps_per_frame) +
        " post/particles*.dump id x y z radius vx vy vz omegax omegay omegaz");
-  line(std::string("dump_modify dmp sort id") + (bumps_ ? " thresh type == 1" : ""));
+  // The particles only: types 1 to M.
+  line(std::string("dump_modify dmp sort id") +
+       (!bumps_ ? "" : materials_ == 1 ? " thresh type == 1" : " thresh type <= " + std::to_string(materials_)));
 
   centre_.clear();
   for (const MeshGroup& g : s_.mesh.groups) centre_.push_back(g.centre);
@@ -629,6 +823,7 @@ LiggghtsDeck Deck::build() {
   out_.dt = sim_.estimates().dt;
   out_.steps = sim_.total_steps();
   out_.steps_per_frame = sim_.frame_step(1);
+  atom_types();
   data_file();
   header();
   materials();
