@@ -204,9 +204,14 @@ void FastPath::build_blocks(World& w) {
   // then listed in block order), and the last block it reads.
   const std::uint32_t* const start = pairs.start.data();
   const std::uint32_t* const other = pairs.other.data();
+  // Every pair of new lists may hold springs (carried over) and its
+  // deferred slot is not zeroed: the first step erases each pair apart.
+  m.pair_held.resize(pairs.size());
+  StepMachinery::Held* const held = m.pair_held.data();
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
+    std::fill(held + start[lo], held + start[hi], StepMachinery::Held::maybe);
     std::uint32_t j_max = std::uint32_t(lo), cross = 0;
     for (std::uint32_t k = start[lo]; k < start[hi]; ++k) {
       j_max = std::max(j_max, other[k]);
@@ -234,7 +239,10 @@ void FastPath::build_blocks(World& w) {
   for (std::size_t j = 0; j < n; ++j) first[j + 1] += first[j];
   m.first_deferred.resize(blocks + 1);
   for (std::size_t b = 0; b <= blocks; ++b) m.first_deferred[b] = first[std::min(n, b * B)];
-  m.deferred_of.resize(target.size());
+  // One entry more, never a cross pair's: the pair loop reads the next
+  // entry before it knows whether the pair crosses.
+  m.deferred_of.resize(target.size() + 1);
+  m.deferred_of[target.size()] = kNoIndex;
   m.receiver.resize(target.size());
   for (std::size_t c = 0; c < target.size(); ++c) {
     const std::uint32_t entry = first[target[c]]++;

@@ -59,29 +59,54 @@ struct PairLoop {
   const PairImages& images;
   Vec3 *u_s, *u_r;  // the springs, of the effects on
   double* u_t;
+  StepMachinery::Held* held;  // StepMachinery::pair_held
 };
 
 // The touching pairs of rows [cursor.i, hi) into batch, from pair cursor.k
 // on, until the batch is full (returns true, the cursor at the next pair)
-// or the rows end (false). Pairs apart have their springs erased and their
-// deferred reactions zeroed. With kPeriodic each pair's separation is taken
+// or the rows end (false). With kPeriodic each pair's separation is taken
 // to the image of j its list entry names; without, this is the loop of a run
 // that has no periodic axes.
+//
+// Without a branch on touching: on a dense bed a third of the candidates
+// are apart, in no pattern, and such a branch mispredicts. Every candidate
+// is written into the next free lane, and only a touching one advances the
+// count (the next candidate overwrites a lane left behind). A pair apart
+// has its springs erased and its deferred reaction zeroed only when they
+// may hold something (pair_held): at the step it separates, or the first
+// step of new lists; a branch that is nearly always not taken.
 template <class EffectSet, bool kPeriodic>
 [[gnu::always_inline]] inline bool collect_touching(const PairLoop& a, std::size_t hi, PairList& pairs,
                                                     PairCursor& cursor, PairBatch& batch) {
+  using Held = StepMachinery::Held;
   std::uint32_t k = cursor.k, cross_pair = cursor.cross_pair;
+  int count = batch.count;  // in a register: stores into the lanes could alias the member
   [[maybe_unused]] const std::uint8_t* const image = kPeriodic ? pairs.image.data() : nullptr;
   for (std::size_t i = cursor.i; i < hi; ++i) {
     const Vec3 x_i = a.x[i];
     const double R_i = a.R[i];
-    for (const std::uint32_t end = a.start[i + 1]; k < end;) {
+    for (const std::uint32_t end = a.start[i + 1]; k < end; ++k) {
       const std::uint32_t j = a.other[k];
-      const std::uint32_t s = j < hi ? kNoIndex : a.deferred_of[cross_pair++];
+      // Where j's reaction goes: read ahead without a branch (deferred_of
+      // has an entry past its last cross pair), taken only by a cross pair.
+      const bool cross = j >= hi;
+      const std::uint32_t next_slot = a.deferred_of[cross_pair];
+      const std::uint32_t s = cross ? next_slot : kNoIndex;
+      cross_pair += cross;
       Vec3 d = x_i - a.x[j];
       if constexpr (kPeriodic) d += a.images.shift[image[k]];
       const double reach = R_i + a.R[j], dist2 = norm2(d);
-      if (dist2 >= reach * reach) {  // within the skin, not touching: its springs erased
+      const bool touching = !(dist2 >= reach * reach);
+      batch.k[count] = k;
+      batch.i[count] = std::uint32_t(i);
+      batch.j[count] = j;
+      batch.deferred[count] = s;
+      batch.d.set(count, d);
+      batch.dist2[count] = dist2;
+      count += touching;
+      const bool erase = !touching & (a.held[k] == Held::maybe);
+      a.held[k] = touching ? Held::maybe : Held::no;
+      if (erase) {  // within the skin, no longer touching: its springs erased
         if constexpr (EffectSet::sliding) a.u_s[k] = {};
         if constexpr (EffectSet::rolling) a.u_r[k] = {};
         if constexpr (EffectSet::twisting) a.u_t[k] = 0;
@@ -89,23 +114,15 @@ template <class EffectSet, bool kPeriodic>
           a.deferred_F[s] = {};
           if constexpr (EffectSet::rotation) a.deferred_T[s] = {};
         }
-        ++k;
-        continue;
       }
-      const int l = batch.count++;
-      batch.k[l] = k;
-      batch.i[l] = std::uint32_t(i);
-      batch.j[l] = j;
-      batch.deferred[l] = s;
-      batch.d.set(l, d);
-      batch.dist2[l] = dist2;
-      ++k;
-      if (batch.count == kBatch) {
-        cursor = {i, k, cross_pair};
+      if (count == kBatch) {
+        batch.count = count;
+        cursor = {i, k + 1, cross_pair};
         return true;
       }
     }
   }
+  batch.count = count;
   cursor = {hi, k, cross_pair};
   return false;
 }
@@ -172,6 +189,7 @@ void FastPath::step(World& w) {
   Vec3* const u_s = pairs.u_s.data();
   Vec3* const u_r = pairs.u_r.data();
   double* const u_t = pairs.u_t.data();
+  StepMachinery::Held* const held = m.pair_held.data();
   const PairImages& images = w.images_;
 
   BlockQueue& queue = m.block_queue;
@@ -229,7 +247,7 @@ void FastPath::step(World& w) {
       // and says whether it stopped because the batch was full. Periodic
       // or not is decided once per batch, never per pair.
       PairCursor cursor{lo, start[lo], m.first_cross_pair[b]};
-      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images, u_s, u_r, u_t};
+      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images, u_s, u_r, u_t, held};
       for (;;) {
         const bool full = images.axes ? collect_touching<EffectSet, true>(loop, hi, pairs, cursor, batch)
                                       : collect_touching<EffectSet, false>(loop, hi, pairs, cursor, batch);

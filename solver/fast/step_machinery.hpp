@@ -42,6 +42,16 @@ struct StepMachinery {
   std::vector<std::uint32_t> receiver;          // entry -> the particle that receives it (ascending)
   std::vector<std::uint32_t> first_deferred;    // per block, the first entry its particles receive
   std::vector<Vec3> deferred_F, deferred_T;
+  // Per pair of the list: no when its springs and its deferred reaction are
+  // known to be zero (it was apart at the last step), maybe when they may
+  // hold something (it touched at the last step, or the lists are new:
+  // build_blocks sets every pair to maybe). The pair loop erases a pair
+  // apart only when it is maybe, so that the erasing is a branch almost
+  // never taken (step_batched.cpp, collect_touching). An enum, not a char
+  // type: stores through a char may alias anything, and would make the
+  // pair loop reload its arrays after each one.
+  enum class Held : std::uint8_t { no, maybe };
+  std::vector<Held> pair_held;
 
   BlockReaders block_readers;  // which blocks read which: a block is integrated after its last reader
   BlockQueue block_queue;      // which thread force-computes which block
