@@ -85,6 +85,10 @@ if(TINYDEM_TESTS)
   add_executable(tinydem_tests ${TEST_SOURCES})
   target_link_libraries(tinydem_tests PRIVATE tinydem_scenes Catch2::Catch2)
   target_compile_definitions(tinydem_tests PRIVATE TINYDEM_BINARY="$<TARGET_FILE:tinydem>")
+  # Catch2's single header, parsed once for every test file instead of once
+  # each (tests/main.cpp, which defines CATCH_CONFIG_MAIN before it, apart).
+  target_precompile_headers(tinydem_tests PRIVATE <catch2/catch.hpp>)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   add_dependencies(tinydem_tests tinydem)
   catch_discover_tests(tinydem_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   # The figures quoted in the docs (scripts/doc_figures.sh --check): the tables
