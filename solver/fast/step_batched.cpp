@@ -290,9 +290,15 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
   const std::uint32_t wall_slots = std::uint32_t(w.material_count() + 1);
   WallBatch b;
   auto run = [&] {
-    if (w.several_laws_)
+    if (w.several_laws_) {
+      // Each touch's entry in the wall laws, here and not in the collection
+      // below: a run of one law stores nothing for it.
+      for (int l = 0; l < b.count; ++l) {
+        const MeshGroup& group = w.mesh_.groups[w.mesh_.elements[mesh_pairs.other[b.k[l]]].group];
+        b.law[l] = std::uint32_t(p.material[b.i[l]]) * wall_slots + group.material;
+      }
       wall_forces<LawEffects<EffectSet>, true>(b, w.wall_laws_.data(), w.config_.dt);
-    else
+    } else
       wall_forces<LawEffects<EffectSet>, false>(b, &w.wall_law_, w.config_.dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.i[l], k = b.k[l];
@@ -318,7 +324,6 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
       const int l = b.count++;
       b.i[l] = std::uint32_t(i);
       b.k[l] = touch.k;
-      b.law[l] = std::uint32_t(p.material[i]) * wall_slots + group.material;  // read with a table of laws
       b.set_geometry(l, touch.g);
       b.dv.set(l, p.v[i] - surface_velocity(group, touch.c));
       if constexpr (EffectSet::rotation) b.w_i.set(l, p.w[i]), b.w_j.set(l, group.angular_velocity);
