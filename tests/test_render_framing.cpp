@@ -5,7 +5,7 @@
 // first frames of the full and the quick forms are drawn in process from the
 // scene's initial state (mesh, particles); the last frames come from quick
 // runs of the command line (pour has no [quick] table: a shortened pour
-// stands in). TINYDEM_FRAMING_REPORT=1 prints the figures (span, filled
+// stands in), which `tinydem render` then draws again byte for byte. TINYDEM_FRAMING_REPORT=1 prints the figures (span, filled
 // share, bead size).
 #include <catch2/catch.hpp>
 
@@ -126,8 +126,11 @@ TEST_CASE("render framing: the first frames of the built-in scenes fill the pict
 }
 
 // Named "scene ..." like the other whole-scene runs: scripts/test.sh runs
-// them in the Release build only (minutes each under the sanitizers).
-TEST_CASE("scene quick runs: their last frames fill the picture", "[render][framing]") {
+// them in the Release build only (minutes each under the sanitizers). The
+// same runs serve `tinydem render`, which must draw every frame again byte
+// for byte from what the run left.
+TEST_CASE("scene quick runs: their last frames fill the picture and tinydem render redraws them byte for byte",
+          "[render][framing][redraw]") {
   TempDir tmp;
   for (const std::string& name : builtin_scenes()) {
     const fs::path out = tmp.dir / name;
@@ -152,5 +155,15 @@ TEST_CASE("scene quick runs: their last frames fill the picture", "[render][fram
     const Vec3 background = scene_settings(scene).background;
     check_span(name + " run, frame 0", content_span(render::read_png_rgba(frames.front()), background));
     check_span(name + " run, last frame", content_span(render::read_png_rgba(frames.back()), background));
+    const fs::path again = tmp.dir / (name + "_again");
+    const Run redraw = run_tinydem({"render", out.string(), "--out", again.string()}, tmp.dir);
+    INFO(redraw.err);
+    REQUIRE(redraw.code == 0);
+    CHECK(numbers_of(again, "frame", "png").size() == frames.size());
+    const std::vector<int> differ = differing_frames(out, again);
+    INFO("frames that differ: " << differ.size());
+    CHECK(differ.empty());
+    fs::remove_all(out);
+    fs::remove_all(again);
   }
 }

@@ -1,15 +1,13 @@
 // `tinydem render DIR` draws a run's pictures again from the files the run
 // left (CSV frames, render.toml, mesh%06d.csv, contacts%06d.csv, energy.csv):
-// every built-in scene's quick run byte for byte, and a small scene with a
-// removed gate, a turning paddle, a camera cue, an orbit, the force network
-// and colours by force.
+// a small scene with a removed gate, a turning paddle, a camera cue, an
+// orbit, the force network and colours by force. The built-in scenes' quick
+// runs are redrawn in test_render_framing.cpp, from the runs it makes.
 #include <catch2/catch.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "scenes/scene_file/builtin_scenes.hpp"
-#include "scenes/scene_file/scene.hpp"
 #include "test_render_util.hpp"
 #include "tests/moving_walls_scene.hpp"
 
@@ -22,32 +20,6 @@ Run ok(const Run& r) {
   REQUIRE(r.exited);
   REQUIRE(r.code == 0);
   return r;
-}
-
-// The numbers k of the files stem%06d.ext in dir.
-std::set<int> numbers_of(const fs::path& dir, const std::string& stem, const std::string& ext) {
-  std::set<int> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() == stem.size() + 6 + 1 + ext.size() && name.rfind(stem, 0) == 0 &&
-        name.substr(stem.size() + 6) == "." + ext)
-      out.insert(std::stoi(name.substr(stem.size(), 6)));
-  }
-  return out;
-}
-
-// The frames of `run` and `again` that are not the same bytes; both must hold the same frames.
-std::vector<int> differing_frames(const fs::path& run, const fs::path& again) {
-  const std::set<int> frames = numbers_of(run, "frame", "png");
-  CHECK(numbers_of(again, "frame", "png") == frames);
-  std::vector<int> out;
-  for (int k : frames)
-    if (slurp(run / frame_name("frame", k, "png")) != slurp(again / frame_name("frame", k, "png"))) out.push_back(k);
-  return out;
-}
-
-bool has_quick(const std::string& name) {
-  return slurp(tinydem::resolve_scene(name)).find("\n[quick]") != std::string::npos;
 }
 
 // The moving walls (tests/moving_walls_scene.hpp), a camera cue with a
@@ -101,28 +73,4 @@ TEST_CASE("render redraw: moving and removed walls, a camera cue, the force netw
   for (int k = 0; k <= 10; ++k) fs::copy_file(run / frame_name("contacts", k, "csv"), partial / frame_name("contacts", k, "csv"));
   ok(run_tinydem({"render", partial.string(), "--out", (tmp.dir / "no_mesh5").string()}, tmp.dir));
   CHECK(differing_frames(run, tmp.dir / "no_mesh5") == std::vector<int>{5});
-}
-
-// Named "scene ..." like the other whole-scene runs: scripts/test.sh runs
-// them in the Release build only. Each built-in scene in its --quick form
-// (a scene without a [quick] table as it is), small pictures.
-TEST_CASE("scene quick runs: tinydem render redraws every built-in scene byte for byte", "[redraw]") {
-  TempDir tmp;
-  for (const std::string& name : tinydem::builtin_scenes()) {
-    INFO("scene " << name);
-    const bool quick = has_quick(name);
-    const fs::path run = tmp.dir / name, again = tmp.dir / (name + "_again");
-    std::vector<std::string> args{"run", name, "--out", run.string(), "--size", "320x180", "--threads", "2"};
-    if (quick) args.push_back("--quick");
-    ok(run_tinydem(args, tmp.dir));
-    const tinydem::Scene scene = tinydem::read_scene(tinydem::resolve_scene(name), {}, quick);
-    CHECK(numbers_of(run, "frame", "png").size() == static_cast<std::size_t>(scene.frames + 1));
-    ok(run_tinydem({"render", run.string(), "--out", again.string()}, tmp.dir));
-    CHECK(numbers_of(again, "frame", "png").size() == static_cast<std::size_t>(scene.frames + 1));
-    const std::vector<int> differ = differing_frames(run, again);
-    INFO("frames that differ: " << differ.size());
-    CHECK(differ.empty());
-    fs::remove_all(run);
-    fs::remove_all(again);
-  }
 }

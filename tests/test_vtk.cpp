@@ -19,8 +19,10 @@
 #include "tests/child_process.hpp"
 #include "tests/csv_table.hpp"
 #include "tests/moving_walls_scene.hpp"
+#include "tests/test_render_util.hpp"
 
 using namespace tinydem_test;
+using render_test::numbers_of;
 
 namespace {
 
@@ -98,16 +100,6 @@ std::vector<double> array_of(const std::string& xml, const std::string& name, co
   std::istringstream in(xml.substr(begin, end - begin));
   std::vector<double> out;
   for (double v; in >> v;) out.push_back(v);
-  return out;
-}
-
-std::set<int> numbers_of(const fs::path& dir, const std::string& stem, const std::string& ext) {
-  std::set<int> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() == stem.size() + 7 + ext.size() && name.rfind(stem, 0) == 0 && name.substr(stem.size() + 6) == "." + ext)
-      out.insert(std::stoi(name.substr(stem.size(), 6)));
-  }
   return out;
 }
 
