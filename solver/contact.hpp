@@ -201,14 +201,13 @@ inline void coulomb_limit(double& f, double& u, double limit, double k, double c
 // The Coulomb limit as contact_force<EffectSet, kAssumeSticking> applies it.
 // kAssumeSticking: every contact is taken to stick and the limit is left out
 // (most contacts of a resting bed stick, and the limit's square root and
-// divisions are a third of the law's cost); *slipping says whether it would
-// have acted. Where it would not, the result is the full law's, bit for bit.
+// divisions are a third of the law's cost). Where it would not act, the
+// result is the full law's, bit for bit. Either way slipping says whether
+// the limit acts, or would have.
 template <bool kAssumeSticking, class T, class V>
-inline void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool* slipping) {
-  if constexpr (kAssumeSticking)
-    *slipping |= slips(f, limit);
-  else
-    coulomb_limit(f, u, limit, k, c, vel);
+inline void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool& slipping) {
+  slipping |= slips(f, limit);
+  if constexpr (!kAssumeSticking) coulomb_limit(f, u, limit, k, c, vel);
 }
 
 // docs/physics.md section 6: sliding friction. The spring u_s, turned into
@@ -216,7 +215,7 @@ inline void friction_limit(T& f, T& u, double limit, double k, double c, const V
 // F_s = -k_s u_s - c_s v_s, at most mu_s |F_n| (friction_limit).
 template <bool kAssumeSticking>
 inline Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_s, double c_s, double limit,
-                             double dt, Vec3& spring, bool* slipping) {
+                             double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_s = v - v_n * n;
   Vec3 u_s = rotate_into_tangent_plane(spring, n);
   u_s += dt * v_s;
@@ -231,7 +230,7 @@ inline Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_
 // at most mu_r |F_n|.
 template <bool kAssumeSticking>
 inline Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, double k_n, double c_n,
-                               double limit, double dt, Vec3& spring, bool* slipping) {
+                               double limit, double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_r = R_roll * cross(w_rel, n);
   Vec3 u_r = rotate_into_tangent_plane(spring, n);
   u_r += dt * v_r;
@@ -246,7 +245,7 @@ inline Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, 
 // most mu_t |F_n|.
 template <bool kAssumeSticking>
 inline double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, double k_s, double c_s,
-                                double limit, double dt, double& spring, bool* slipping) {
+                                double limit, double dt, double& spring, bool& slipping) {
   const double v_t = R_eff * dot(w_rel, n);
   double u_t = spring + dt * v_t;
   double F_t = -k_s * u_t - c_s * v_t;
@@ -260,7 +259,7 @@ inline double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, 
 // angular velocities (zero for a static wall). The force on i is
 // F = F_n n + F_s; the torques (section 9) are r_i F_s x n on i and
 // r_j F_s x n on j, plus -+ R* n x F_r and -+ R* F_t n. kAssumeSticking: see
-// friction_limit.
+// friction_limit; *slipping (when given) says whether a limit acts or would.
 template <class EffectSet, bool kAssumeSticking = false>
 inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
                                    const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs,
@@ -273,6 +272,7 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
   const double v_n = dot(v, n);
   const double F_n = normal_force(k_n, c_n, g.delta, v_n, law.F_n_min);
   const double F_n_abs = std::fabs(F_n);
+  bool slipped = false;  // whether a friction limit acts (or would have)
 
   ContactResult out;
   if constexpr (EffectSet::cohesion)
@@ -288,7 +288,7 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
 
   if constexpr (EffectSet::sliding) {
     const Vec3 F_s =
-        sliding_friction<kAssumeSticking>(v, v_n, n, k_s, c_s, law.mu_s * F_n_abs, dt, *springs.u_s, slipping);
+        sliding_friction<kAssumeSticking>(v, v_n, n, k_s, c_s, law.mu_s * F_n_abs, dt, *springs.u_s, slipped);
     out.F += F_s;
     if constexpr (EffectSet::rotation) {
       const Vec3 t = cross(F_s, n);
@@ -301,19 +301,20 @@ inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& l
     const Vec3 w_rel = w_i - w_j;
     if constexpr (EffectSet::rolling) {
       const Vec3 F_r = rolling_resistance<kAssumeSticking>(w_rel, n, g.R_roll, k_n, c_n, law.mu_r * F_n_abs, dt,
-                                                           *springs.u_r, slipping);
+                                                           *springs.u_r, slipped);
       const Vec3 T_r = g.R_eff * cross(n, F_r);
       out.T_i += T_r;
       out.T_j -= T_r;
     }
     if constexpr (EffectSet::twisting) {
       const double F_t = twisting_friction<kAssumeSticking>(w_rel, n, g.R_eff, k_s, c_s, law.mu_t * F_n_abs, dt,
-                                                            *springs.u_t, slipping);
+                                                            *springs.u_t, slipped);
       const Vec3 T_t = (g.R_eff * F_t) * n;
       out.T_i += T_t;
       out.T_j -= T_t;
     }
   }
+  if (slipping) *slipping |= slipped;
   return out;
 }
 

@@ -15,6 +15,12 @@
 namespace tinydem {
 
 constexpr int kBatch = 32;  // pairs per batch: with the wall batch and the rotation lanes it stays in L1
+static_assert(kBatch <= 32, "a batch's lanes are bits of a 32-bit word");
+// Doubles in the widest vector register the compiler may use: a batch of a
+// multiple of this many lanes never runs the vectorised loop's scalar remainder.
+constexpr int kVectorLanes = 8;
+// Slipping lanes of a batch from which the next batch runs the whole law at once.
+constexpr int kSlipHeavy = 8;
 
 // The law of each lane, a field per array, for batches of pairs whose laws
 // differ (several materials): read lane by lane, the vectorised loop loads
@@ -53,7 +59,25 @@ struct PairBatch {
   // law, copied from the table by contact_forces
   std::uint32_t law[kBatch];
   LawLanes laws;
+  // Whether this batch's law runs with its limits on every lane at once:
+  // set where the last batch had kSlipHeavy slipping lanes or more.
+  bool slip_heavy = false;
 };
+
+// A batch of pairs that ends inside a vector runs its last lanes through
+// the vectorised loop's scalar remainder, several times slower a lane: the
+// lanes up to the next whole vector repeat the last pair (their results are
+// not added).
+inline void pad_to_vectors(PairBatch& b) {
+  if (b.count == 0) return;
+  const int l = b.count - 1;
+  while (b.count % kVectorLanes != 0) {
+    const int m = b.count++;
+    b.k[m] = b.k[l], b.i[m] = b.i[l], b.j[m] = b.j[l], b.deferred[m] = b.deferred[l];
+    b.d.set(m, b.d.get(l));
+    b.dist2[m] = b.dist2[l];
+  }
+}
 
 // Where the lanes of a PairBatch read their state: the particle arrays, by
 // the lane's i and j, and the springs of the pair list, by its k.
@@ -108,7 +132,7 @@ template <class EffectSet, bool kTable>
 // with geometry g: springs read from the lane and advanced in place, F and
 // T_i (and T_j for a pair) written to it. With kAssumeSticking the Coulomb limits are
 // left out (friction_limit) and a lane that would slip keeps its input
-// springs; the return value says whether it would (always false otherwise).
+// springs; the return value says whether the limits act (or would have).
 template <class EffectSet, bool kAssumeSticking, class Batch>
 [[gnu::always_inline]] inline bool law_lane(Batch& b, int l, const ContactGeometry& g, const ContactLaw& law,
                                             double dt) {
@@ -126,9 +150,10 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
     b.T_i.set(l, r.T_i);
     if constexpr (Batch::kPairs) b.T_j.set(l, r.T_j);
   }
-  if constexpr (EffectSet::sliding) b.u_s.set(l, select(slipping, b.u_s.get(l), u_s));
-  if constexpr (EffectSet::rolling) b.u_r.set(l, select(slipping, b.u_r.get(l), u_r));
-  if constexpr (EffectSet::twisting) b.u_t[l] = slipping ? b.u_t[l] : u_t;
+  const bool keep = kAssumeSticking && slipping;  // to be redone from the input springs
+  if constexpr (EffectSet::sliding) b.u_s.set(l, select(keep, b.u_s.get(l), u_s));
+  if constexpr (EffectSet::rolling) b.u_r.set(l, select(keep, b.u_r.get(l), u_r));
+  if constexpr (EffectSet::twisting) b.u_t[l] = keep ? b.u_t[l] : u_t;
   return slipping;
 }
 
@@ -139,8 +164,7 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
 // kTable: each lane takes its own law (b.laws); otherwise every lane takes
 // law, the one law.
 template <class EffectSet, bool kTable, bool kAssumeSticking>
-[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt,
-                                           [[maybe_unused]] int* slip) {
+[[gnu::flatten]] inline void contact_lanes(PairBatch& b, const ContactLaw& law, double dt, int* slip) {
   const Vec3 fallback_n{0, 0, 1};
   const int count = b.count;  // a local: the stores to slip cannot change it
   for (int l = 0; l < count; ++l) {
@@ -151,7 +175,7 @@ template <class EffectSet, bool kTable, bool kAssumeSticking>
       slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, b.laws.get(l), dt);
     else
       slipping = law_lane<EffectSet, kAssumeSticking>(b, l, g, law, dt);
-    if constexpr (kAssumeSticking) slip[l] = slipping;
+    slip[l] = slipping;
   }
 }
 
@@ -167,19 +191,33 @@ inline void contact_forces(PairBatch& b, const ContactLaw* laws, double dt) {
     for (int l = 0; l < b.count; ++l) b.laws.set(l, laws[b.law[l]]);
   const ContactLaw& law = laws[0];
   if constexpr (!EffectSet::sliding && !EffectSet::rolling && !EffectSet::twisting) {
-    contact_lanes<EffectSet, kTable, false>(b, law, dt, nullptr);
+    int slip[kBatch];
+    contact_lanes<EffectSet, kTable, false>(b, law, dt, slip);
   } else {
     int slip[kBatch];
+    // Where many lanes slipped in the batch before, the law with its limits
+    // on every lane costs less than the pass as if they stick and a second
+    // pass on those that slip; both give each lane the same bits.
+    if (b.slip_heavy) {
+      contact_lanes<EffectSet, kTable, false>(b, law, dt, slip);
+      int slipped = 0;
+      for (int l = 0; l < b.count; ++l) slipped += slip[l];
+      b.slip_heavy = slipped >= kSlipHeavy;
+      return;
+    }
     contact_lanes<EffectSet, kTable, true>(b, law, dt, slip);
-    int slipping = 0;
-    for (int l = 0; l < b.count; ++l) slipping += slip[l];
+    std::uint32_t slipping = 0;  // bit l: lane l would slip
+    for (int l = 0; l < b.count; ++l) slipping |= std::uint32_t(slip[l] != 0) << l;
+    b.slip_heavy = __builtin_popcount(slipping) >= kSlipHeavy;
     if (slipping == 0) return;
+    // The slipping lanes into a batch of their own, visited by their bits
+    // (a branch on each lane's slip mispredicts), and padded with copies of
+    // its last lane to a whole number of vectors: a batch that ends inside
+    // a vector would run its last lanes through the loop's scalar remainder.
     PairBatch s;
     int from[kBatch];
-    for (int l = 0; l < b.count; ++l) {
-      if (!slip[l]) continue;
+    auto copy_lane = [&](int l) {
       const int m = s.count++;
-      from[m] = l;
       s.d.set(m, b.d.get(l));
       s.dist2[m] = b.dist2[l];
       s.R_i[m] = b.R_i[l];
@@ -192,9 +230,17 @@ inline void contact_forces(PairBatch& b, const ContactLaw* laws, double dt) {
       if constexpr (EffectSet::rolling) s.u_r.set(m, b.u_r.get(l));
       if constexpr (EffectSet::twisting) s.u_t[m] = b.u_t[l];
       if constexpr (kTable) s.laws.set(m, b.laws.get(l));
+    };
+    int last = 0;
+    for (std::uint32_t bits = slipping; bits != 0; bits &= bits - 1) {
+      last = __builtin_ctz(bits);
+      from[s.count] = last;
+      copy_lane(last);
     }
-    contact_lanes<EffectSet, kTable, false>(s, law, dt, nullptr);
-    for (int m = 0; m < s.count; ++m) {
+    const int slipped = s.count;
+    while (s.count % kVectorLanes != 0) copy_lane(last);
+    contact_lanes<EffectSet, kTable, false>(s, law, dt, slip);  // slip: not read again
+    for (int m = 0; m < slipped; ++m) {
       const int l = from[m];
       b.F.set(l, s.F.get(m));
       if constexpr (EffectSet::rotation) b.T_i.set(l, s.T_i.get(m)), b.T_j.set(l, s.T_j.get(m));

@@ -218,6 +218,8 @@ void FastPath::step(World& w) {
       }
       PairBatch batch;
       auto run_batch = [&] {
+        const int count = batch.count;
+        pad_to_vectors(batch);
         if (table) {
           gather_lanes<LawEffects<EffectSet>, true>(batch, sources);
           contact_forces<LawEffects<EffectSet>, true>(batch, w.pair_laws_.data(), dt);
@@ -225,7 +227,7 @@ void FastPath::step(World& w) {
           gather_lanes<LawEffects<EffectSet>, false>(batch, sources);
           contact_forces<LawEffects<EffectSet>, false>(batch, &w.particle_law_, dt);
         }
-        for (int l = 0; l < batch.count; ++l) {
+        for (int l = 0; l < count; ++l) {
           const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.deferred[l];
           const Vec3 F = batch.F.get(l);
           f[i] += F;
