@@ -38,6 +38,7 @@ void CellBins::build(const CellGrid& grid, const std::vector<Vec3>& x, ListScrat
 namespace {
 
 constexpr std::size_t kChunk = 1024;  // rows per chunk: the unit of work of the list builds
+constexpr std::size_t kFewCandidates = 48;  // candidates of a row below which the pair search has no branch
 
 // body(c) for every chunk c of rows in [0, chunks), in parallel when asked.
 // Each thread starts on its own run of chunks, as it does on the step's
@@ -114,7 +115,7 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
     // borrowed from the scratch: the scratch's vectors lie side by side, and
     // pushing through them made the threads write the same cache lines
     // (with two threads this build took as long as with one).
-    std::vector<std::uint32_t> own;
+    std::vector<std::uint32_t> own, candidates;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> foreign;
     own.swap(scratch.rows[c]);
     foreign.swap(scratch.foreign[c]);
@@ -131,25 +132,18 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       const Vec3 x_i = X[i];
       const double R_i = Rs[i];
       const std::uint32_t me = std::uint32_t(i);
-      auto test = [&own, &foreign, X, Rs, x_i, R_i, skin_, me](std::uint32_t j) {
-        const double reach = R_i + Rs[j] + skin_;
-        if (norm2(x_i - X[j]) < reach * reach) {
-          if (j > me)
-            own.push_back(j);
-          else
-            foreign.emplace_back(j, me);
-        }
-      };
-      // the cells x_lo..x_hi of row (y, z) are consecutive in the bins
+      // The runs of bins to look in: i's own cell (the partners above i
+      // only), then the neighbour cells after it; the cells x_lo..x_hi of
+      // row (y, z) are consecutive in the bins.
+      std::uint32_t from[6], to[6];
+      int runs = 0;
       auto run = [&](int x_lo, int x_hi, int y, int z) {
-        const std::uint32_t from = cell_start[grid.index(x_lo, y, z)], to = cell_start[grid.index(x_hi, y, z) + 1];
-        for (std::uint32_t k = from; k < to; ++k) test(items[k]);
+        from[runs] = cell_start[grid.index(x_lo, y, z)], to[runs] = cell_start[grid.index(x_hi, y, z) + 1];
+        ++runs;
       };
       int cx, cy, cz;
       grid.coords(x_i, cx, cy, cz);
-      const std::int64_t cell = grid.index(cx, cy, cz);
-      for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k)
-        if (items[k] > me) test(items[k]);  // i's own cell: the partners above i only
+      run(cx, cx, cy, cz);
       // A neighbour cell farther along an axis than i's reach (with the
       // largest partner the grid allows) holds no partner: a small sphere
       // in a grid sized for large ones passes over it.
@@ -163,6 +157,42 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
       if (y_hi > cy) run(x_lo, x_hi, cy + 1, cz);
       if (cz + 1 < grid.nz && grid.edge - inside.z < reach)
         for (int y = y_lo; y <= y_hi; ++y) run(x_lo, x_hi, y, cz + 1);
+      std::size_t bound = 0;
+      for (int r = 0; r < runs; ++r) bound += to[r] - from[r];
+      // Where the cells hold few candidates, as many are in reach as not,
+      // in no pattern: there, without a branch on the test, every candidate
+      // is written to the next free place and only one in reach advances
+      // the count. Where they hold many (a small sphere among cells sized
+      // for large ones), most are out of reach, and the branch predicts.
+      if (candidates.size() < bound) candidates.resize(std::max(bound, 2 * candidates.size()));
+      std::uint32_t* const found = candidates.data();
+      std::size_t count = 0;
+      auto in_reach = [&](std::uint32_t j) {
+        const double reach_ij = R_i + Rs[j] + skin_;
+        return norm2(x_i - X[j]) < reach_ij * reach_ij;
+      };
+      if (bound <= kFewCandidates) {
+        for (int r = 0; r < runs; ++r)
+          for (std::uint32_t k = from[r]; k < to[r]; ++k) {
+            const std::uint32_t j = items[k];
+            found[count] = j;
+            count += in_reach(j) & (r > 0 || j > me);
+          }
+      } else {
+        for (int r = 0; r < runs; ++r)
+          for (std::uint32_t k = from[r]; k < to[r]; ++k) {
+            const std::uint32_t j = items[k];
+            if ((r > 0 || j > me) && in_reach(j)) found[count++] = j;
+          }
+      }
+      // Partners below i (in a cell after i's) belong to their own rows.
+      for (std::size_t a = 0; a < count; ++a) {
+        const std::uint32_t j = found[a];
+        if (j > me)
+          own.push_back(j);
+        else
+          foreign.emplace_back(j, me);
+      }
       own_count[i] = std::uint32_t(own.size() - first);
     }
     own.swap(scratch.rows[c]);
