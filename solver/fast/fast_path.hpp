@@ -18,7 +18,6 @@ struct FastPath {
   static void step(World& w);
   template <class EffectSet>
   static void mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t);
-  static bool mesh_row_far(World& w, std::size_t i);
   // f and t: the forces and torques of the block's particles, at their indices.
   template <class EffectSet>
   static void integrate_block_number(World& w, std::size_t b, Vec3* f, Vec3* t);

@@ -266,22 +266,6 @@ void FastPath::step(World& w) {
   finish_step(w, merged_thread_tallies(m));
 }
 
-// Every candidate of particle i well out of reach: their springs erased.
-[[gnu::always_inline]] inline bool FastPath::mesh_row_far(World& w, std::size_t i) {
-  const Vec3 x_i = w.particles_.x[i];
-  const double R_i = w.particles_.R[i];
-  PairList& mesh_pairs = w.mesh_pairs_;
-  const std::uint32_t k0 = mesh_pairs.start[i], k1 = mesh_pairs.start[i + 1];
-  bool far = true;
-  for (std::uint32_t k = k0; k < k1; ++k) {
-    const std::uint32_t e = mesh_pairs.other[k];
-    far &= plane_far(x_i, R_i, w.mesh_.elements[e], w.face_n_[e]);
-  }
-  if (far)
-    for (std::uint32_t k = k0; k < k1; ++k) mesh_pairs.erase_history(k);
-  return far;
-}
-
 // The mesh forces of the particles of a block through wall batches, added to f
 // and t in the order mesh_forces would add them.
 template <class EffectSet>
@@ -320,7 +304,6 @@ void FastPath::mesh_forces_batched(World& w, std::size_t block, Vec3* f, Vec3* t
   for (std::size_t r = m.block_mesh_row[block]; r < m.block_mesh_row[block + 1]; ++r) {
     if (m.mesh_row_gap[r] > moved_since_build) continue;
     const std::size_t i = m.mesh_rows[r];
-    if (mesh_row_far(w, i)) continue;  // no call, no touch storage
     for_each_mesh_touch<EffectSet>(i, p, w.mesh_, w.face_n_, mesh_pairs, [&](const MeshTouch& touch) {
       const MeshGroup& group = w.mesh_.groups[w.mesh_.elements[touch.e].group];
       const int l = b.count++;
