@@ -289,12 +289,15 @@ int main(int argc, char** argv) {
   const double t_settle = time(steps);
   const std::int64_t rebuilds_settle = w.rebuilds();
   const double t_bed = time(steps);
+  // The peak resident set of the set-up and the steps: taken before the
+  // energies and the contact list below, which this program alone makes
+  // (the contact list is a copy of every contact).
+  rusage usage_now{};
+  getrusage(RUSAGE_SELF, &usage_now);
   const Energies rested = w.energies();
   const World::Memory mem = w.memory();
   std::size_t touching = 0, wall_touching = 0;  // contacts between particles, and with the walls
   for (const ContactReport& r : w.contacts()) ++(r.id_j >= 0 ? touching : wall_touching);
-  rusage usage_now{};
-  getrusage(RUSAGE_SELF, &usage_now);
   std::printf("particles %.0f threads %d settle %.3f bed %.3f rebuilds %lld+%lld pairs %zu contacts %zu "
               "removed %zu kinetic %.4g rss %ld heap %zu solver %zu (particles %zu lists %zu springs %zu bins %zu blocks %zu scratch %zu) hash %016llx motion %016llx touching %zu walls %zu\n",
               n, omp_get_max_threads(), n * steps / t_settle * 1e-6, n * steps / t_bed * 1e-6,
