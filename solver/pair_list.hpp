@@ -16,15 +16,6 @@ namespace tinydem {
 
 constexpr std::uint32_t kNoIndex = 0xffffffffu;
 
-// v resized to n; beyond its capacity it grows to n and an eighth, not to
-// twice its size as std::vector would: the lists' storage is kept from
-// build to build, and a doubling left up to half of it unused for good.
-template <class T>
-void resize_list(std::vector<T>& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 8);
-  v.resize(n);
-}
-
 struct PairList {
   std::vector<std::uint32_t> start{0};  // size N + 1
   std::vector<std::uint32_t> other;     // partner particle j > i, or mesh element index
@@ -40,9 +31,9 @@ struct PairList {
   // Sizes the springs of the effects on, without clearing them (carry_history writes every one).
   void size_history(unsigned effects) {
     const std::size_t n = other.size();
-    resize_list(u_s, (effects & kSliding) ? n : 0);
-    resize_list(u_r, (effects & kRolling) ? n : 0);
-    resize_list(u_t, (effects & kTwisting) ? n : 0);
+    u_s.resize((effects & kSliding) ? n : 0);
+    u_r.resize((effects & kRolling) ? n : 0);
+    u_t.resize((effects & kTwisting) ? n : 0);
   }
   void erase_history(std::size_t k) {
     if (!u_s.empty()) u_s[k] = {};

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <utility>
 
 #include <omp.h>
@@ -85,7 +84,7 @@ void build_rows(std::size_t n, PairList& out, ListScratch& scratch, ForEachCandi
     buffer.swap(found[c]);
   });
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
-  resize_list(out.other, out.start[n]);
+  out.other.resize(out.start[n]);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c)
     std::copy(found[c].begin(), found[c].end(), out.other.begin() + out.start[std::size_t(c) * kChunk]);
@@ -204,7 +203,7 @@ void build_pair_list(const CellGrid& grid, const CellBins& bins, const Particles
   for (std::size_t c = 0; c < chunks; ++c)
     for (const auto& [row, i] : scratch.foreign[c]) ++out.start[row + 1];
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i] + own_count[i];
-  resize_list(out.other, out.start[n]);
+  out.other.resize(out.start[n]);
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t c = 0; c < std::int64_t(chunks); ++c) {
     const std::uint32_t* from = scratch.rows[std::size_t(c)].data();
@@ -280,8 +279,8 @@ void build_pair_list_periodic(const CellGrid& grid, const CellBins& bins, const 
   });
   (void)scratch;
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
-  resize_list(out.other, out.start[n]);
-  resize_list(out.image, out.start[n]);
+  out.other.resize(out.start[n]);
+  out.image.resize(out.start[n]);
   for (std::size_t c = 0; c < chunks; ++c) {
     std::size_t to = out.start[c * kChunk];
     for (const std::uint64_t v : found[c]) {
@@ -334,51 +333,6 @@ void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins
   });
 }
 
-namespace {
-bool holds_something(const double* v, int count) {
-  std::uint64_t bits = 0;
-  for (int c = 0; c < count; ++c) {
-    std::uint64_t b;
-    std::memcpy(&b, &v[c], sizeof b);
-    bits |= b;
-  }
-  return bits != 0;
-}
-}  // namespace
-
-void keep_held_springs(const PairList& from, PairList& held) {
-  const std::size_t n = from.rows();
-  const bool s = !from.u_s.empty(), r = !from.u_r.empty(), t = !from.u_t.empty();
-  auto holds = [&](std::size_t k) {
-    return (s && holds_something(&from.u_s[k].x, 3)) || (r && holds_something(&from.u_r[k].x, 3)) ||
-           (t && holds_something(&from.u_t[k], 1));
-  };
-  held.start.assign(n + 1, 0);
-#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    std::uint32_t kept = 0;
-    for (std::uint32_t k = from.start[i]; k < from.start[i + 1]; ++k) kept += holds(k);
-    held.start[i + 1] = kept;
-  }
-  for (std::size_t i = 0; i < n; ++i) held.start[i + 1] += held.start[i];
-  const std::size_t m = held.start[n];
-  resize_list(held.other, m);
-  resize_list(held.u_s, s ? m : 0), resize_list(held.u_r, r ? m : 0), resize_list(held.u_t, t ? m : 0);
-  held.image.clear();
-#pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
-  for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-    std::uint32_t to = held.start[i];
-    for (std::uint32_t k = from.start[i]; k < from.start[i + 1]; ++k) {
-      if (!holds(k)) continue;
-      held.other[to] = from.other[k];
-      if (s) held.u_s[to] = from.u_s[k];
-      if (r) held.u_r[to] = from.u_r[k];
-      if (t) held.u_t[to] = from.u_t[k];
-      ++to;
-    }
-  }
-}
-
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric) {
   if (fresh.u_s.empty() && fresh.u_r.empty() && fresh.u_t.empty()) return;
@@ -408,7 +362,7 @@ void carry_history(const PairList& old, PairList& fresh, const std::vector<std::
         // The sliding spring integrates v_i - v_j at the contact and turns
         // sign with the pair (docs/physics.md section 6.1); the rolling and
         // twisting springs do not.
-        if (s) fresh.u_s[k] = reversed ? Vec3{} - old.u_s[ko] : old.u_s[ko];
+        if (s) fresh.u_s[k] = reversed ? -old.u_s[ko] : old.u_s[ko];
         if (r) fresh.u_r[k] = old.u_r[ko];
         if (t) fresh.u_t[k] = old.u_t[ko];
       }

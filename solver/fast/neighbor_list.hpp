@@ -52,19 +52,12 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins, const Particles& p,
                      const Mesh& mesh, double skin, PairList& out, ListScratch& scratch);
 
-// Of the list `from`, the entries whose springs hold something (a bit of
-// any of them set), row by row, with those springs, into `held` (its
-// storage reused): all that carry_history needs of a list being replaced.
-// On a dense bed a third of the candidates touch; the others hold nothing.
-void keep_held_springs(const PairList& from, PairList& held);
-
 // Sets the springs of fresh: those of pairs present in both lists are copied,
 // the others are zero. old_index maps a particle's
 // new index to its index in the old list (kNoIndex for a new particle);
 // symmetric: the old list stores (min, max) of particle indices; a pair
 // whose order the new indices reverse takes its sliding spring negated
-// (docs/physics.md section 6.1), as 0 - u: a spring of zeros stays +0, so
-// that a pair left out of `old` by keep_held_springs gets the same bits.
+// (docs/physics.md section 6.1).
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric);
 

@@ -150,12 +150,10 @@ void World::rebuild(bool sort) {
   binned_r_max_ = r_max;
   m.bins.build(m.grid, particles_.x, m.list_scratch);
 
-  // The new lists are built in the storage of the last ones (a long run
-  // then allocates little and does not fragment the heap), and take their
-  // springs from the entries of the last ones that hold some, kept aside
-  // first: keeping every candidate until the new lists were built took
-  // as much memory again as the lists.
-  keep_held_springs(pairs_, m.old_pairs);
+  // The new lists are built in the storage of the lists before the last
+  // ones (a long run then allocates little and does not fragment the heap),
+  // and take their springs from the last ones, which keep them until then.
+  std::swap(pairs_, m.old_pairs);
   if (config_.periodic)
     build_pair_list_periodic(m.grid, m.bins, particles_, config_.skin, images_, pairs_, m.list_scratch);
   else
@@ -165,7 +163,7 @@ void World::rebuild(bool sort) {
 
   if (config_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(m.grid, mesh_, r_max, config_.skin, m.element_bins);
-    keep_held_springs(mesh_pairs_, m.old_mesh_pairs);
+    std::swap(mesh_pairs_, m.old_mesh_pairs);
     build_mesh_list(m.element_bins, m.bins, particles_, mesh_, config_.skin, mesh_pairs_, m.list_scratch);
     mesh_pairs_.size_history(config_.effects);
     carry_history(m.old_mesh_pairs, mesh_pairs_, old_index, false);

@@ -17,10 +17,10 @@
 namespace tinydem {
 
 struct StepMachinery {
-  // Neighbour-list building: the grid and its bins, and, during a rebuild,
-  // the entries of the lists being replaced whose springs hold something
-  // (keep_held_springs), which the new lists take their springs from; their
-  // storage is kept from rebuild to rebuild.
+  // Neighbour-list building: the grid and its bins, and the lists of the
+  // build before, their storage reused: a rebuild builds into them (swapped
+  // in) and carries the springs over from the lists they replace, which
+  // then wait here for the next rebuild.
   CellGrid grid;
   CellBins bins, element_bins;
   PairList old_pairs, old_mesh_pairs;
