@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.18)
 project(tinydem LANGUAGES CXX)
+# A static library's files compile without waiting for the libraries it
+# links to: the step's long file (solver/fast/step_batched.cpp) then
+# shares the cores with the rest of the build.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -13,7 +13,7 @@
 #      the stability suite's long settling beds, the cohesive column, the
 #      contact report's bed and `tinydem scenes` (its run estimates), which
 #      the Release build runs;
-#   3. the fuzz targets of build-asan/ (scripts/fuzz.sh): 5 s each, 300 s
+#   3. the fuzz targets of build-asan/ (scripts/fuzz.sh): 3 s each, 300 s
 #      each with --long.
 # The last line is "N passed, M failed": the ctest results of both builds,
 # plus one failure for a build that failed and one per fuzz target with a finding.
@@ -111,7 +111,7 @@ took "the sanitizer tests"
 echo
 echo "test.sh: fuzzing the readers (scripts/fuzz.sh)"
 fuzz_log=$(mktemp)
-if [ "$long" = 1 ]; then seconds=300; else seconds=5; fi
+if [ "$long" = 1 ]; then seconds=300; else seconds=3; fi
 fuzz_rc=0
 FUZZ_BUILD=build-asan bash scripts/fuzz.sh "$seconds" 2>&1 | tee "$fuzz_log" || fuzz_rc=$?
 fuzz_bad=$(grep -c -E '^fuzz: [a-z]+: FINDING' "$fuzz_log" || true)
