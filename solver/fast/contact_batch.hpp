@@ -158,9 +158,11 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
 }
 
 // One pass of the law over lanes [0, b.count); kAssumeSticking as in law_lane, with
-// slip[l] set where a lane would slip (its outputs are then to be redone).
-// flatten: everything the law calls is inlined, however many instantiations
-// share the translation unit (a call left in the loop stops vectorisation).
+// slip[l] set where the limits act (or, assuming sticking, would: that
+// lane's outputs are then to be redone). flatten: everything the law calls
+// is inlined (a call left in the loop stops vectorisation), as long as the
+// translation unit stays within GCC's growth limit (CMakeLists.txt raises
+// it for step_batched.cpp).
 // kTable: each lane takes its own law (b.laws); otherwise every lane takes
 // law, the one law.
 template <class EffectSet, bool kTable, bool kAssumeSticking>
@@ -181,7 +183,9 @@ template <class EffectSet, bool kTable, bool kAssumeSticking>
 
 // The law over a batch: every pair first as if it sticks, then the pairs
 // that slip again with their Coulomb limits, gathered into a batch of their
-// own (so that it vectorises too). kTable: laws is the table of laws, and
+// own (so that it vectorises too); or, after a batch with kSlipHeavy
+// slipping lanes or more (b.slip_heavy), the whole law on every pair in one
+// pass. kTable: laws is the table of laws, and
 // each lane's law is copied from it by the lane's entry b.law[l] into b.laws
 // first; otherwise every lane takes laws[0], the one law. Which of the two
 // is decided per batch, never per pair.

@@ -48,10 +48,12 @@ struct WallBatch {
     return false;
   }
 
-  // The lanes up to the next whole vector (kVectorLanes) repeat the last
-  // touch, so that the law's loop never runs its scalar remainder; returns
-  // where they end (count stays: their results are not added).
-  int padded_count() {
+  // Fills the lanes up to the next whole vector (kVectorLanes) with copies
+  // of the last touch, so that the law's loop never runs its scalar
+  // remainder, and returns where they end. count stays: their results are
+  // not added. (pad_to_vectors of contact_batch.hpp does the same for a
+  // batch of pairs before its gather, which moves count.)
+  int pad_to_vectors() {
     if (count == 0) return 0;
     const int l = count - 1;
     int m = count;
@@ -87,7 +89,7 @@ struct WallBatch {
 template <class EffectSet, bool kTable>
 [[gnu::flatten]] inline void wall_forces(WallBatch& b, const ContactLaw* laws, double dt) {
   // law_of(l): lane l's law, the one law or the lane's own.
-  const int lanes = b.padded_count();
+  const int lanes = b.pad_to_vectors();
   auto passes = [&](auto law_of) {
     for (int l = 0; l < lanes; ++l) law_lane<EffectSet, false>(b, l, b.geometry(l), law_of(l), dt);
   };
