@@ -18,9 +18,10 @@
 //     --at-rest         no velocities: the spheres fall as columns, one contact each (a degenerate bed)
 //     --from CSV LX LY LZ  the particles of a tinydem CSV frame (x, R, v, w; a poured bed,
 //                       bench/pour_bed.sh) in a box of walls from 0 to LX, LY, LZ instead of the lattice
-//     --liggghts DIR    also write DIR/box.stl (the six walls) and DIR/atoms.data (the particles
-//                       with their velocities) for the LIGGGHTS twin (bench/liggghts/settle.in),
-//                       then run as usual
+//     --liggghts DIR    also write DIR/box.stl (the six walls), DIR/atoms.data (the particles
+//                       with their velocities, type 1; the walls are type 2), DIR/box.in (box and
+//                       skin) and DIR/model.in (the material and contact model of the effects on)
+//                       for the LIGGGHTS twin (bench/liggghts/settle.in), then run as usual
 //   SKIN=METRES       environment: the neighbour-list skin (default 1/4 of the smallest radius)
 // Prints one line of key value pairs: particles, threads, million
 // particle-steps per second of the settling and bed phases, rebuilds
@@ -153,7 +154,7 @@ std::vector<Row> read_frame(const std::string& path) {
 void write_atoms(const std::string& path, const Particles& p, const Box& domain, double density) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) usage(("cannot write " + path).c_str());
-  std::fprintf(f, "tinydem bench_settle lattice\n\n%zu atoms\n1 atom types\n\n", p.size());
+  std::fprintf(f, "tinydem bench_settle lattice\n\n%zu atoms\n2 atom types\n\n", p.size());
   std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", domain.lo.x,
                domain.hi.x, domain.lo.y, domain.hi.y, domain.lo.z, domain.hi.z);
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -163,6 +164,41 @@ void write_atoms(const std::string& path, const Particles& p, const Box& domain,
   for (std::size_t i = 0; i < p.size(); ++i)
     std::fprintf(f, "%zu %.17g %.17g %.17g %.17g %.17g %.17g\n", i + 1, p.v[i].x, p.v[i].y, p.v[i].z, p.w[i].x,
                  p.w[i].y, p.w[i].z);
+  std::fclose(f);
+}
+
+// LIGGGHTS' material and model for the same physics (docs/performance.md,
+// "Equal physics"), as variables and fixes for settle.in: particles are
+// type 1, the walls type 2 and rigid (a Young's modulus a billion times the
+// particles': LIGGGHTS takes no infinity). Sliding: Hertz with tangential
+// history (mu_s 0 without sliding). Rolling: epsd3, the rolling model with a
+// spring carried from step to step, as tinydem's, with tinydem's stiffness
+// k_n R*^2 (rollingStiffness 1 / mu_r^2: epsd3 takes rollingStiffness
+// k_n mu_r^2 R*^2) and dashpot c_n R* R_roll (eta = beta sqrt(2.5/0.175) / 8
+// between equal spheres, beta sqrt(5/1.4) / 2 on a wall), as
+// scenes/export/liggghts_deck.cpp maps it; docs/physics.md 15.6 says where
+// the two rolling models still differ.
+void write_model(const std::string& path, const WorldConfig& c) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) usage(("cannot write " + path).c_str());
+  const Material& m = c.material;
+  const bool sliding = c.effects & kSliding, rolling = c.effects & kRolling;
+  const double mu_s = sliding ? m.sliding_friction : 0.0, mu_r = m.rolling_friction;
+  auto pairs = [&](const char* fix, const char* name, double particles, double walls) {
+    std::fprintf(f, "fix %s all property/global %s peratomtypepair 2 %.17g %.17g %.17g %.17g\n", fix, name, particles,
+                 walls, walls, walls);
+  };
+  std::fprintf(f, "fix m1 all property/global youngsModulus peratomtype %.17g %.17g\n", m.young, m.young * 1e9);
+  std::fprintf(f, "fix m2 all property/global poissonsRatio peratomtype %.17g %.17g\n", m.poisson, m.poisson);
+  pairs("m3", "coefficientRestitution", m.restitution, m.restitution);
+  pairs("m4", "coefficientFriction", mu_s, mu_s);
+  if (rolling) {
+    const double beta = damping_ratio(m);
+    pairs("m5", "coefficientRollingFriction", mu_r, mu_r);
+    std::fprintf(f, "fix m6 all property/global rollingStiffness scalar %.17g\n", 1 / (mu_r * mu_r));
+    pairs("m7", "coefficientRollingViscousDamping", beta * std::sqrt(2.5 / 0.175) / 8, beta * std::sqrt(5 / 1.4) / 2);
+  }
+  std::fprintf(f, "variable model string \"hertz tangential history%s\"\n", rolling ? " rolling_friction epsd3" : "");
   std::fclose(f);
 }
 
@@ -216,6 +252,10 @@ int main(int argc, char** argv) {
     }
   }
   if (pos.size() != 0 && pos.size() != 3 && pos.size() != 4) usage("give nx ny nz, optionally steps");
+  if (!liggghts_dir.empty() && (effects & (kTwisting | kDrag | kCohesion)))
+    usage("--liggghts: the twin has no twisting, drag or cohesion (turn them off with --effects)");
+  if (!liggghts_dir.empty() && (!(effects & kRotation) || !(effects & kMesh)))
+    usage("--liggghts: the twin has rotation (fix nve/sphere) and the walls (keep rotation and mesh in --effects)");
   const int nx = pos.size() >= 3 ? std::atoi(pos[0].c_str()) : 20, ny = pos.size() >= 3 ? std::atoi(pos[1].c_str()) : 20,
             nz = pos.size() >= 3 ? std::atoi(pos[2].c_str()) : 25;
   const int steps = pos.size() == 4 ? std::atoi(pos[3].c_str()) : 5000;
@@ -278,6 +318,7 @@ int main(int argc, char** argv) {
     std::fprintf(f, "variable lx equal %.17g\nvariable ly equal %.17g\nvariable lz equal %.17g\n"
                     "variable skin equal %.17g\n", hi.x, hi.y, hi.z, w.skin());
     std::fclose(f);
+    write_model(liggghts_dir + "/model.in", c);
   }
 
   const double n = double(w.particles().size());

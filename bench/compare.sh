@@ -17,7 +17,12 @@
 #   - poured beds: 10,000 spheres of 5 mm, and 10,000 of radii 2 to 10 mm,
 #     poured into the box by tinydem (bench/pour_bed.sh, the scenes
 #     bench/scenes/pour_*.toml) once; both codes start from the same frame of
-#     the pour, the bed formed but still moving (bench_settle --from);
+#     the pour, the bed formed but still moving (bench_settle --from); the
+#     monodisperse one once more without rolling friction, in both codes;
+#   - equal physics: Hertz with tangential history, rolling friction as
+#     LIGGGHTS' epsd3 (a rolling spring carried from step to step, like
+#     tinydem's) with tinydem's rolling stiffness and damping, rigid walls
+#     (bench_settle --liggghts writes the model into model.in);
 #   - tinydem on 1 and 2 threads against LIGGGHTS on 1 and 2 MPI ranks, its
 #     walls as six planes and as an STL mesh, settling phase and bed phase;
 #     tinydem at equal physics does not track orientations (--no-orientation:
@@ -215,6 +220,8 @@ else
     bed_poly="$(TINYDEM="$build/tinydem" "$root/bench/pour_bed.sh" poly "$beds")"
     read -r csv lx ly lz dt <<< "$bed_mono"
     cases+=("poured-10k 20 20 25 $dt --from $csv $lx $ly $lz")
+    # the same bed without rolling friction: where the two codes' laws are the same to round-off
+    cases+=("poured-10k-no-rolling 20 20 25 $dt --from $csv $lx $ly $lz --effects rotation,sliding,mesh")
     read -r csv lx ly lz dt <<< "$bed_poly"
     cases+=("poured-poly-10k 20 20 25 $dt --from $csv $lx $ly $lz")
   fi
@@ -296,7 +303,8 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
   }
   END {
     printf "\nThe beds: contacts per particle at the end of the bed phase (each contact once: 2x this is the mean coordination number)\n"
-    printf "effects of every case: rotation, sliding, rolling friction, walls (LIGGGHTS: hertz, tangential history, rolling_friction epsd2)\n\n"
+    printf "effects of every case: rotation, sliding, rolling friction, rigid walls (LIGGGHTS: hertz, tangential history, rolling_friction epsd3\n"
+    printf "with tinydem'"'"'s rolling stiffness and damping); the no-rolling case without rolling friction in both codes\n\n"
     printf "| case | particles | contacts per particle (pairs + walls) | pairs touching per particle, tinydem | the same, LIGGGHTS | candidate pairs per touching pair |\n|---|---|---|---|---|---|\n"
     for (i = 1; i <= nc; ++i) {
       c = order[i]
