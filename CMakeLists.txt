@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
 project(tinydem LANGUAGES CXX)
 # A static library's files compile without waiting for the libraries it
-# links to: the step's long file (solver/fast/step_batched.cpp) then
-# shares the cores with the rest of the build.
+# links to: the step's long files (solver/fast/step_family_*.cpp) then
+# share the cores with the rest of the build.
 set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -50,13 +50,6 @@ target_link_libraries(tinydem_solver PUBLIC OpenMP::OpenMP_CXX)
 # evaluated for a lane that does not use it). Neither changes a result: the
 # solver reads neither errno nor the floating-point exception flags.
 target_compile_options(tinydem_solver PRIVATE -fno-math-errno -fno-trapping-math)
-# step_batched.cpp instantiates the step for every effect set: past GCC's
-# default growth limit for a translation unit it stops inlining the contact
-# law into the vectorised loops (sliding_friction left as a call in every
-# lane: half the speed), silently, as the file grows.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/solver/fast/step_batched.cpp PROPERTIES COMPILE_OPTIONS "--param=inline-unit-growth=400")
-endif()
 
 # render/: offscreen frames with OSMesa (never libGL), GLM, stb. Reads solver state only.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)

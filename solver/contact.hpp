@@ -15,6 +15,11 @@
 
 namespace tinydem {
 
+// Every function of the law is inlined where it is called: the batched
+// kernels (solver/fast/contact_batch.hpp) vectorise their loop over the
+// contacts only if no call is left in it, and GCC's own limits leave some.
+#define TINYDEM_LAW [[gnu::always_inline]] inline
+
 // Geometry of one contact (docs/physics.md section 3).
 struct ContactGeometry {
   Vec3 n;              // unit normal, from j towards i
@@ -53,7 +58,7 @@ enum class Partner { Sphere, Wall };
 struct Reciprocals {
   double p, q, r, s;
 };
-inline Reciprocals reciprocals(double p, double q, double r, double s) {
+TINYDEM_LAW Reciprocals reciprocals(double p, double q, double r, double s) {
   const double a = p * q, b = r * s;
   const double inv_ab = 1.0 / (a * b);
   const double inv_a = b * inv_ab, inv_b = a * inv_ab;  // 1/(p q), 1/(r s)
@@ -72,7 +77,7 @@ inline Reciprocals reciprocals(double p, double q, double r, double s) {
 // n_coincident; no value is ever NaN. Written without branches around the
 // arithmetic: the batched kernel runs it in a loop the compiler vectorises.
 template <Partner kPartner>
-inline ContactGeometry contact_geometry(const Vec3& d, double dist2, double R_i, double R_j, double inv_m_i,
+TINYDEM_LAW ContactGeometry contact_geometry(const Vec3& d, double dist2, double R_i, double R_j, double inv_m_i,
                                         double inv_m_j, const Vec3& n_coincident) {
   ContactGeometry g;
   const double dist = std::sqrt(dist2);
@@ -103,7 +108,7 @@ inline ContactGeometry contact_geometry(const Vec3& d, double dist2, double R_i,
 // and body j at c (radius R_j) do not touch. Inverse masses of 1 unless
 // given (m* then stands for a unit pair).
 template <Partner kPartner = Partner::Sphere>
-inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& n_coincident,
+TINYDEM_LAW bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& n_coincident,
                              ContactGeometry& g, double inv_m_i = 1, double inv_m_j = 1) {
   const Vec3 d = x_i - c;
   const double reach = R_i + R_j;
@@ -123,16 +128,16 @@ inline bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double 
 
 // docs/physics.md section 5: the Hertz contact radius a = sqrt(R* delta),
 // the normal stiffness k_n = 4/3 E* a and the damping c_n = beta sqrt(5 m* k_n).
-inline double contact_radius(const ContactGeometry& g) { return std::sqrt(g.R_eff * g.delta); }
-inline double normal_stiffness(const ContactLaw& law, double a) { return 4.0 / 3.0 * law.E_eff * a; }
-inline double normal_damping(const ContactLaw& law, double m_eff, double k_n) {
+TINYDEM_LAW double contact_radius(const ContactGeometry& g) { return std::sqrt(g.R_eff * g.delta); }
+TINYDEM_LAW double normal_stiffness(const ContactLaw& law, double a) { return 4.0 / 3.0 * law.E_eff * a; }
+TINYDEM_LAW double normal_damping(const ContactLaw& law, double m_eff, double k_n) {
   return law.beta * std::sqrt(5.0 * m_eff * k_n);
 }
 
 // docs/physics.md section 5: the velocity of i relative to j at the contact
 // point, v = v_i - v_j + n x (r_i w_i + r_j w_j).
 template <class EffectSet>
-inline Vec3 contact_velocity(const ContactGeometry& g, const Vec3& dv, const Vec3& w_i, const Vec3& w_j) {
+TINYDEM_LAW Vec3 contact_velocity(const ContactGeometry& g, const Vec3& dv, const Vec3& w_i, const Vec3& w_j) {
   Vec3 v = dv;
   if constexpr (EffectSet::rotation) v += cross(g.n, g.r_i * w_i + g.r_j * w_j);
   return v;
@@ -141,7 +146,7 @@ inline Vec3 contact_velocity(const ContactGeometry& g, const Vec3& dv, const Vec
 // docs/physics.md section 5: F_n = k_n delta - c_n v_n, along n, at least
 // F_n_min (ContactLaw: -infinity keeps the attractive end of a damped
 // contact, 0 floors it; a max with -infinity changes no bit).
-inline double normal_force(double k_n, double c_n, double delta, double v_n, double F_n_min) {
+TINYDEM_LAW double normal_force(double k_n, double c_n, double delta, double v_n, double F_n_min) {
   return std::max(k_n * delta - c_n * v_n, F_n_min);
 }
 
@@ -149,17 +154,17 @@ inline double normal_force(double k_n, double c_n, double delta, double v_n, dou
 // 1975), a constant pull 2 pi w R* while the bodies overlap, w the work of
 // adhesion of the pair (ContactLaw::adhesion = 2 pi w). Its largest value,
 // reached as delta -> 0, is the pull-off force.
-inline double adhesion_force(const ContactLaw& law, double R_eff) { return law.adhesion * R_eff; }
+TINYDEM_LAW double adhesion_force(const ContactLaw& law, double R_eff) { return law.adhesion * R_eff; }
 
 // docs/physics.md section 6: the tangential stiffness k_s = 8 G* a and
 // damping c_s = (c_s/c_n) c_n, shared by sliding and twisting (section 8).
-inline double shear_stiffness(const ContactLaw& law, double a) { return 8.0 * law.G_eff * a; }
-inline double shear_damping(const ContactLaw& law, double c_n) { return law.shear_damping * c_n; }
+TINYDEM_LAW double shear_stiffness(const ContactLaw& law, double a) { return 8.0 * law.G_eff * a; }
+TINYDEM_LAW double shear_damping(const ContactLaw& law, double c_n) { return law.shear_damping * c_n; }
 
 // docs/physics.md section 6, step 1: turn a spring into the current tangent
 // plane, keeping its length. A spring that has become parallel to n (or is
 // zero) is zeroed.
-inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
+TINYDEM_LAW Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
   const double len2 = norm2(u);
   const Vec3 t = u - dot(u, n) * n;
   const double t2 = norm2(t);
@@ -168,8 +173,8 @@ inline Vec3 rotate_into_tangent_plane(const Vec3& u, const Vec3& n) {
 }
 
 // Whether a trial friction force f exceeds its Coulomb limit.
-inline bool slips(const Vec3& f, double limit) { return norm2(f) > limit * limit; }
-inline bool slips(double f, double limit) { return std::fabs(f) > limit; }
+TINYDEM_LAW bool slips(const Vec3& f, double limit) { return norm2(f) > limit * limit; }
+TINYDEM_LAW bool slips(double f, double limit) { return std::fabs(f) > limit; }
 
 // docs/physics.md section 6, step 4: the Coulomb limit on a trial friction
 // force f with spring u, stiffness k and dashpot c on velocity vel:
@@ -179,7 +184,7 @@ inline bool slips(double f, double limit) { return std::fabs(f) > limit; }
 // that no force put in (up to a quarter of the kinetic energy when a rolling
 // sphere touches down): there the spring is left empty instead, and the
 // dashpot carries the force.
-inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
+TINYDEM_LAW void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, const Vec3& vel) {
   const Vec3 f_slip = (limit / std::sqrt(norm2(f))) * f;
   const Vec3 spring_force = f_slip + c * vel;  // = -k u
   const Vec3 u_slip = select(dot(spring_force, f_slip) > 0, (-1.0 / k) * spring_force, Vec3{});
@@ -189,7 +194,7 @@ inline void coulomb_limit(Vec3& f, Vec3& u, double limit, double k, double c, co
 }
 
 // The same for the scalar twisting spring (docs/physics.md section 8).
-inline void coulomb_limit(double& f, double& u, double limit, double k, double c, double vel) {
+TINYDEM_LAW void coulomb_limit(double& f, double& u, double limit, double k, double c, double vel) {
   const double f_slip = std::copysign(limit, f);
   const double spring_force = f_slip + c * vel;
   const double u_slip = spring_force * f_slip > 0 ? -spring_force / k : 0.0;
@@ -205,7 +210,7 @@ inline void coulomb_limit(double& f, double& u, double limit, double k, double c
 // result is the full law's, bit for bit. Either way slipping says whether
 // the limit acts, or would have.
 template <bool kAssumeSticking, class T, class V>
-inline void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool& slipping) {
+TINYDEM_LAW void friction_limit(T& f, T& u, double limit, double k, double c, const V& vel, bool& slipping) {
   slipping |= slips(f, limit);
   if constexpr (!kAssumeSticking) coulomb_limit(f, u, limit, k, c, vel);
 }
@@ -214,7 +219,7 @@ inline void friction_limit(T& f, T& u, double limit, double k, double c, const V
 // the tangent plane, grows by dt v_s (v_s the tangential part of v);
 // F_s = -k_s u_s - c_s v_s, at most mu_s |F_n| (friction_limit).
 template <bool kAssumeSticking>
-inline Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_s, double c_s, double limit,
+TINYDEM_LAW Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_s, double c_s, double limit,
                              double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_s = v - v_n * n;
   Vec3 u_s = rotate_into_tangent_plane(spring, n);
@@ -229,7 +234,7 @@ inline Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_
 // rolling velocity v_r = R_roll (w_i - w_j) x n with k_r = k_n, c_r = c_n,
 // at most mu_r |F_n|.
 template <bool kAssumeSticking>
-inline Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, double k_n, double c_n,
+TINYDEM_LAW Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, double k_n, double c_n,
                                double limit, double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_r = R_roll * cross(w_rel, n);
   Vec3 u_r = rotate_into_tangent_plane(spring, n);
@@ -244,7 +249,7 @@ inline Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, 
 // twisting velocity v_t = R* (w_i - w_j) . n with k_t = k_s, c_t = c_s, at
 // most mu_t |F_n|.
 template <bool kAssumeSticking>
-inline double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, double k_s, double c_s,
+TINYDEM_LAW double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, double k_s, double c_s,
                                 double limit, double dt, double& spring, bool& slipping) {
   const double v_t = R_eff * dot(w_rel, n);
   double u_t = spring + dt * v_t;
@@ -261,7 +266,7 @@ inline double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, 
 // r_j F_s x n on j, plus -+ R* n x F_r and -+ R* F_t n. kAssumeSticking: see
 // friction_limit; *slipping (when given) says whether a limit acts or would.
 template <class EffectSet, bool kAssumeSticking = false>
-inline ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
+TINYDEM_LAW ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
                                    const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs,
                                    bool* slipping = nullptr) {
   const Vec3& n = g.n;
@@ -329,5 +334,7 @@ inline double contact_elastic_energy(const ContactGeometry& g, const ContactLaw&
   return 0.4 * k_n * g.delta * g.delta + 0.5 * k_s * norm2(u_s) + 0.5 * k_n * norm2(u_r) + 0.5 * k_s * u_t * u_t -
          adhesion_force(law, g.R_eff) * g.delta;
 }
+
+#undef TINYDEM_LAW
 
 }  // namespace tinydem

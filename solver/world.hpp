@@ -225,7 +225,7 @@ class World {
   template <class EffectSet, bool kOrientation>
   Motion integrate();
 
-  // The fast path (solver/fast/step_batched.cpp), and its helpers there
+  // The fast path (solver/fast/step_batched.hpp and .cpp), and its helpers there
   // and in solver/fast/neighbour_update.cpp.
   void step_batched();
   friend struct FastPath;

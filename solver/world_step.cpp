@@ -8,7 +8,7 @@
 //   move_mesh          moving mesh groups advance
 // (sections of docs/physics.md). WorldConfig::batched runs step_batched
 // instead of compute_forces, integrate and check_lists: the same sums in
-// the same order, over blocks on threads (solver/fast/step_batched.cpp).
+// the same order, over blocks on threads (solver/fast/step_batched.hpp).
 #include <algorithm>
 #include <cmath>
 #include <utility>

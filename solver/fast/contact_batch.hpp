@@ -159,10 +159,9 @@ template <class EffectSet, bool kAssumeSticking, class Batch>
 
 // One pass of the law over lanes [0, b.count); kAssumeSticking as in law_lane, with
 // slip[l] set where the limits act (or, assuming sticking, would: that
-// lane's outputs are then to be redone). flatten: everything the law calls
-// is inlined (a call left in the loop stops vectorisation), as long as the
-// translation unit stays within GCC's growth limit (CMakeLists.txt raises
-// it for step_batched.cpp).
+// lane's outputs are then to be redone). flatten, and the law's functions
+// marked always inline (TINYDEM_LAW, solver/contact.hpp): a call left in
+// the loop stops vectorisation.
 // kTable: each lane takes its own law (b.laws); otherwise every lane takes
 // law, the one law.
 template <class EffectSet, bool kTable, bool kAssumeSticking>

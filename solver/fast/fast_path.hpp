@@ -1,10 +1,11 @@
 // The fast path's functions on a World (a friend of World): the batched
-// step of step_batched.cpp and its helpers, which read the model's state
+// step of step_batched.hpp and its helpers, which read the model's state
 // and the World's StepMachinery.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
+#include "solver/effects.hpp"
 #include "solver/fast/integrator_lanes.hpp"
 #include "solver/vec3.hpp"
 
@@ -13,7 +14,14 @@ namespace tinydem {
 class World;
 struct StepMachinery;
 
+// The families of effect sets the step is compiled in, one file each
+// (step_batched.hpp): these bits of the set tell them apart.
+constexpr unsigned kStepFamilyBits = kRotation | kCohesion;
+
 struct FastPath {
+  // The step of the run's effect set, of family kFamily (its bits of kStepFamilyBits).
+  template <unsigned kFamily>
+  static void step_family(World& w);
   template <class EffectSet>
   static void step(World& w);
   template <class EffectSet>

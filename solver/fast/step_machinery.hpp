@@ -47,7 +47,7 @@ struct StepMachinery {
   // hold something (it touched at the last step, or the lists are new:
   // build_blocks sets every pair to maybe). The pair loop erases a pair
   // apart only when it is maybe, so that the erasing is a branch almost
-  // never taken (step_batched.cpp, collect_touching). An enum, not a char
+  // never taken (step_batched.hpp, collect_touching). An enum, not a char
   // type: stores through a char may alias anything, and would make the
   // pair loop reload its arrays after each one.
   enum class Held : std::uint8_t { no, maybe };
