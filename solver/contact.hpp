@@ -18,7 +18,19 @@ namespace tinydem {
 // Every function of the law is inlined where it is called: the batched
 // kernels (solver/fast/contact_batch.hpp) vectorise their loop over the
 // contacts only if no call is left in it, and GCC's own limits leave some.
+// Not in the sanitizer build, which checks and does not race: there the
+// compiler's own choice builds faster.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TINYDEM_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(TINYDEM_SANITIZED)
+#define TINYDEM_LAW inline
+#else
 #define TINYDEM_LAW [[gnu::always_inline]] inline
+#endif
+#undef TINYDEM_SANITIZED
 
 // Geometry of one contact (docs/physics.md section 3).
 struct ContactGeometry {
