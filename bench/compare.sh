@@ -43,6 +43,8 @@
 #   - once per repeat, tinydem's 2-thread speed-up at 100,000 spheres from
 #     three runs back to back (1,000 + 1,000 steps; one thread, two, one
 #     again: the two-thread run against the geometric mean of the others),
+#     the same on the poured 5 mm bed of 10,000 (a host can give two threads
+#     less on a bed that stays in the caches and still pass the others),
 #     and right after them the machine's own ceiling (bench/bench_bandwidth.cpp):
 #     the same register arithmetic on one thread and on two, and the
 #     memory stream of 32 MB per thread, as 2-thread / 1-thread throughput.
@@ -144,16 +146,16 @@ else
       END { printf "arithmetic\t%.3f\nmemory\t%.3f\n", 2 * a1 / a2, m2 / m1 }' >> "$host"
   }
 
-  # speedup_pair: bench_settle $big_lattice 1000 on one thread, on two, then
-  # on one again, appended to host.tsv as   speedup <settling 2/1> <bed 2/1>
+  # speedup_pair LABEL ARGS...: bench_settle ARGS on one thread, on two, then
+  # on one again, appended to host.tsv as   LABEL <settling 2/1> <bed 2/1>
   # (2/1: the 2-thread run against the geometric mean of the 1-thread runs)
   speedup_pair() {
-    # shellcheck disable=SC2086  # the lattice is three words
-    { OMP_NUM_THREADS=1 "$bench" $big_lattice 1000 --no-orientation
-      OMP_NUM_THREADS=2 "$bench" $big_lattice 1000 --no-orientation
-      OMP_NUM_THREADS=1 "$bench" $big_lattice 1000 --no-orientation; } | awk '
+    local label="$1"; shift
+    { OMP_NUM_THREADS=1 "$bench" "$@" --no-orientation
+      OMP_NUM_THREADS=2 "$bench" "$@" --no-orientation
+      OMP_NUM_THREADS=1 "$bench" "$@" --no-orientation; } | awk -v label="$label" '
       { for (k = 1; k < NF; k += 2) v[NR, $k] = $(k + 1) }
-      END { printf "speedup\t%.3f\t%.3f\n", v[2, "settle"] / sqrt(v[1, "settle"] * v[3, "settle"]),
+      END { printf "%s\t%.3f\t%.3f\n", label, v[2, "settle"] / sqrt(v[1, "settle"] * v[3, "settle"]),
                    v[2, "bed"] / sqrt(v[1, "bed"] * v[3, "bed"]) }' >> "$host"
   }
 
@@ -232,7 +234,13 @@ else
     [ "$liggghts" = 1 ] && prepare "$name" "$nx" "$ny" "$nz" --dt "$dt" $extra
   done
   for ((r = 1; r <= repeats; ++r)); do
-    [ "$big" = 1 ] && [ "$cases_on" = 1 ] && speedup_pair
+    # shellcheck disable=SC2086  # the lattice is three words
+    [ "$big" = 1 ] && [ "$cases_on" = 1 ] && speedup_pair speedup $big_lattice 1000
+    # the same at 10,000 spheres, on the poured bed: what a host gives two threads on a bed that stays in the caches
+    if [ -n "$bed_mono" ]; then
+      read -r csv lx ly lz dt <<< "$bed_mono"
+      speedup_pair speedup-poured 20 20 25 1000 --dt "$dt" --from "$csv" "$lx" "$ly" "$lz"
+    fi
     host_ceiling
     for c in "${cases[@]+"${cases[@]}"}"; do
       read -r name nx ny nz dt extra <<< "$c"
@@ -390,6 +398,9 @@ awk -F'\t' -v lattice="$big_lattice" '
   END { if ("speedup" in lo)
           printf "\n2-thread speed-up at 100,000 spheres, runs back to back (bench_settle %s 1000 on 1, 2, 1 threads, once per repeat; 2 against the mean of the 1s, min-max): settling %.2f-%.2f, bed %.2f-%.2f\n", lattice,
                  lo["speedup"], hi["speedup"], lo["speedup-bed"], hi["speedup-bed"]
+        if ("speedup-poured" in lo)
+          printf "2-thread speed-up on the poured 5 mm bed of 10,000 spheres, the same way (bench_settle --from, 1000 + 1000 steps): settling %.2f-%.2f, bed %.2f-%.2f\n",
+                 lo["speedup-poured"], hi["speedup-poured"], lo["speedup-poured-bed"], hi["speedup-poured-bed"]
         if ("arithmetic" in lo)
           printf "the host, 2 threads / 1, right after them (bench_bandwidth 32, min-max): register arithmetic %.2f-%.2f, memory stream of 32 MB per thread %.2f-%.2f\n",
                  lo["arithmetic"], hi["arithmetic"], lo["memory"], hi["memory"] }' "$host"
