@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/export/epsd3_rolling.hpp"
 #include "solver/world.hpp"
 
 using namespace tinydem;
@@ -173,11 +174,8 @@ void write_atoms(const std::string& path, const Particles& p, const Box& domain,
 // particles': LIGGGHTS takes no infinity). Sliding: Hertz with tangential
 // history (mu_s 0 without sliding). Rolling: epsd3, the rolling model with a
 // spring carried from step to step, as tinydem's, with tinydem's stiffness
-// k_n R*^2 (rollingStiffness 1 / mu_r^2: epsd3 takes rollingStiffness
-// k_n mu_r^2 R*^2) and dashpot c_n R* R_roll (eta = beta sqrt(2.5/0.175) / 8
-// between equal spheres, beta sqrt(5/1.4) / 2 on a wall), as
-// scenes/export/liggghts_deck.cpp maps it; docs/physics.md 15.6 says where
-// the two rolling models still differ.
+// and dashpot (scenes/export/epsd3_rolling.hpp, as the exported decks take
+// them); docs/physics.md 15.6 says where the two rolling models still differ.
 void write_model(const std::string& path, const WorldConfig& c) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) usage(("cannot write " + path).c_str());
@@ -195,8 +193,8 @@ void write_model(const std::string& path, const WorldConfig& c) {
   if (rolling) {
     const double beta = damping_ratio(m);
     pairs("m5", "coefficientRollingFriction", mu_r, mu_r);
-    std::fprintf(f, "fix m6 all property/global rollingStiffness scalar %.17g\n", 1 / (mu_r * mu_r));
-    pairs("m7", "coefficientRollingViscousDamping", beta * std::sqrt(2.5 / 0.175) / 8, beta * std::sqrt(5 / 1.4) / 2);
+    std::fprintf(f, "fix m6 all property/global rollingStiffness scalar %.17g\n", epsd3_rolling_stiffness(mu_r));
+    pairs("m7", "coefficientRollingViscousDamping", epsd3_rolling_damping(beta, false), epsd3_rolling_damping(beta, true));
   }
   std::fprintf(f, "variable model string \"hertz tangential history%s\"\n", rolling ? " rolling_friction epsd3" : "");
   std::fclose(f);

@@ -17,6 +17,7 @@
 
 #include "solver/effects.hpp"
 #include "solver/material.hpp"
+#include "scenes/export/epsd3_rolling.hpp"
 #include "scenes/export/frame_meshes.hpp"
 #include "scenes/export/pair_coefficients.hpp"
 #include "scenes/export/spawn_placement.hpp"
@@ -405,16 +406,11 @@ void Deck::materials() {
   matrix("m4", "coefficientFriction",
          [&](unsigned i, unsigned j) { return sliding ? coefficients(i, j).sliding : 0.0; });
   if (rolling_) {
-    // epsd3: k_r = rollingStiffness k_n mu_r^2 R*^2; tinydem's rolling spring
-    // has k_n R* R_roll (about k_n R*^2): rollingStiffness = 1 / mu_r^2.
-    // Its dashpot eta 2 sqrt(I_r k_r) against tinydem's c_n R* R_roll with
-    // c_n = beta sqrt(5 m* k_n): eta = beta sqrt(5/1.4) / 2 on a wall (I_r =
-    // 1.4 m R^2) and beta sqrt(2.5/0.175) / 8 between equal spheres.
+    // tinydem's rolling stiffness and dashpot (epsd3_rolling.hpp).
     matrix("m5", "coefficientRollingFriction", [&](unsigned i, unsigned j) { return coefficients(i, j).rolling; });
-    line("fix m6 all property/global rollingStiffness scalar " + num(1 / (mur * mur)));
+    line("fix m6 all property/global rollingStiffness scalar " + num(epsd3_rolling_stiffness(mur)));
     matrix("m7", "coefficientRollingViscousDamping", [&](unsigned i, unsigned j) {
-      const double beta = damping_ratio(coefficients(i, j).restitution);
-      return particle_type(i) && particle_type(j) ? beta * std::sqrt(2.5 / 0.175) / 8 : beta * std::sqrt(5 / 1.4) / 2;
+      return epsd3_rolling_damping(damping_ratio(coefficients(i, j).restitution), !(particle_type(i) && particle_type(j)));
     });
   }
   comment("the contact model");
