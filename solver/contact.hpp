@@ -90,7 +90,7 @@ TINYDEM_LAW Reciprocals reciprocals(double p, double q, double r, double s) {
 // arithmetic: the batched kernel runs it in a loop the compiler vectorises.
 template <Partner kPartner>
 TINYDEM_LAW ContactGeometry contact_geometry(const Vec3& d, double dist2, double R_i, double R_j, double inv_m_i,
-                                        double inv_m_j, const Vec3& n_coincident) {
+                                             double inv_m_j, const Vec3& n_coincident) {
   ContactGeometry g;
   const double dist = std::sqrt(dist2);
   const double reach = R_i + R_j;
@@ -121,7 +121,7 @@ TINYDEM_LAW ContactGeometry contact_geometry(const Vec3& d, double dist2, double
 // given (m* then stands for a unit pair).
 template <Partner kPartner = Partner::Sphere>
 TINYDEM_LAW bool contact_geometry(const Vec3& x_i, double R_i, const Vec3& c, double R_j, const Vec3& n_coincident,
-                             ContactGeometry& g, double inv_m_i = 1, double inv_m_j = 1) {
+                                  ContactGeometry& g, double inv_m_i = 1, double inv_m_j = 1) {
   const Vec3 d = x_i - c;
   const double reach = R_i + R_j;
   const double dist2 = norm2(d);
@@ -232,7 +232,7 @@ TINYDEM_LAW void friction_limit(T& f, T& u, double limit, double k, double c, co
 // F_s = -k_s u_s - c_s v_s, at most mu_s |F_n| (friction_limit).
 template <bool kAssumeSticking>
 TINYDEM_LAW Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, double k_s, double c_s, double limit,
-                             double dt, Vec3& spring, bool& slipping) {
+                                  double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_s = v - v_n * n;
   Vec3 u_s = rotate_into_tangent_plane(spring, n);
   u_s += dt * v_s;
@@ -247,7 +247,7 @@ TINYDEM_LAW Vec3 sliding_friction(const Vec3& v, double v_n, const Vec3& n, doub
 // at most mu_r |F_n|.
 template <bool kAssumeSticking>
 TINYDEM_LAW Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_roll, double k_n, double c_n,
-                               double limit, double dt, Vec3& spring, bool& slipping) {
+                                    double limit, double dt, Vec3& spring, bool& slipping) {
   const Vec3 v_r = R_roll * cross(w_rel, n);
   Vec3 u_r = rotate_into_tangent_plane(spring, n);
   u_r += dt * v_r;
@@ -262,7 +262,7 @@ TINYDEM_LAW Vec3 rolling_resistance(const Vec3& w_rel, const Vec3& n, double R_r
 // most mu_t |F_n|.
 template <bool kAssumeSticking>
 TINYDEM_LAW double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_eff, double k_s, double c_s,
-                                double limit, double dt, double& spring, bool& slipping) {
+                                     double limit, double dt, double& spring, bool& slipping) {
   const double v_t = R_eff * dot(w_rel, n);
   double u_t = spring + dt * v_t;
   double F_t = -k_s * u_t - c_s * v_t;
@@ -279,8 +279,8 @@ TINYDEM_LAW double twisting_friction(const Vec3& w_rel, const Vec3& n, double R_
 // friction_limit; *slipping (when given) says whether a limit acts or would.
 template <class EffectSet, bool kAssumeSticking = false>
 TINYDEM_LAW ContactResult contact_force(const ContactGeometry& g, const ContactLaw& law, const Vec3& dv,
-                                   const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs,
-                                   bool* slipping = nullptr) {
+                                        const Vec3& w_i, const Vec3& w_j, double dt, ContactSprings springs,
+                                        bool* slipping = nullptr) {
   const Vec3& n = g.n;
   const double a = contact_radius(g);
   const double k_n = normal_stiffness(law, a);
