@@ -37,7 +37,10 @@ Energies World::energies() const {
       const std::uint32_t j = pairs_.other[k];
       ContactGeometry g;
       if (!pair_geometry(i, k, j, g)) continue;
-      e.elastic += contact_elastic_energy(g, law_between(i, j), spring(pairs_.u_s, k), spring(pairs_.u_r, k), spring(pairs_.u_t, k));
+      const std::uint32_t slot = k < pairs_.slot.size() ? pairs_.slot[k] : kNoIndex;
+      const SpringEntry u = slot != kNoIndex ? springs_.entry[slot] : SpringEntry{};
+      e.elastic += contact_elastic_energy(g, law_between(i, j), springs_.sliding ? u.u_s : Vec3{},
+                                          springs_.rolling ? u.u_r : Vec3{}, springs_.twisting ? u.u_t : 0.0);
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(particles_.R[i], particles_.R[j]));
       ++e.contacts;
     }
@@ -91,8 +94,11 @@ std::vector<ContactReport> World::contacts() const {
         ContactGeometry g;
         if (!pair_geometry(i, k, j, g)) continue;
         // Copies of the springs: the report changes nothing.
-        Vec3 u_s = pairs_.u_s.empty() ? Vec3{} : pairs_.u_s[k], u_r = pairs_.u_r.empty() ? Vec3{} : pairs_.u_r[k];
-        double u_t = pairs_.u_t.empty() ? 0.0 : pairs_.u_t[k];
+        const std::uint32_t slot = k < pairs_.slot.size() ? pairs_.slot[k] : kNoIndex;
+        const bool held = slot != kNoIndex;
+        Vec3 u_s = held && springs_.sliding ? springs_.entry[slot].u_s : Vec3{};
+        Vec3 u_r = held && springs_.rolling ? springs_.entry[slot].u_r : Vec3{};
+        double u_t = held && springs_.twisting ? springs_.entry[slot].u_t : 0.0;
         ContactSprings springs;
         if constexpr (EffectSet::sliding) springs.u_s = &u_s;
         if constexpr (EffectSet::rolling) springs.u_r = &u_r;

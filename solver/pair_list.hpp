@@ -2,9 +2,10 @@
 // Verlet lists with a skin, in compressed rows. The pairs of particle i are
 // [start[i], start[i+1]), partners ascending: particles j > i with
 // |x_i - x_j| < R_i + R_j + skin at the last build, or the mesh elements
-// within R_i + R_e + skin of particle i. Each pair carries its spring
-// history, so history lookups never search. How the lists are built lives
-// in solver/fast/neighbor_list.hpp.
+// within R_i + R_e + skin of particle i. Each pair finds its spring
+// history without a search: a mesh list carries it by pair, the sphere
+// pairs of a World name their entry in its SpringPool (solver/spring_pool.hpp).
+// How the lists are built lives in solver/fast/neighbor_list.hpp.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,8 +20,14 @@ constexpr std::uint32_t kNoIndex = 0xffffffffu;
 struct PairList {
   std::vector<std::uint32_t> start{0};  // size N + 1
   std::vector<std::uint32_t> other;     // partner particle j > i, or mesh element index
-  std::vector<Vec3> u_s, u_r;           // sliding and rolling springs (empty when the effect is off)
-  std::vector<double> u_t;              // twisting spring (empty when off)
+  // Springs by pair: sliding, rolling, twisting (empty when the effect is
+  // off, and in a World's sphere pairs, which use slot).
+  std::vector<Vec3> u_s, u_r;
+  std::vector<double> u_t;
+  // A World's sphere pairs: each pair's entry in the World's SpringPool, or
+  // kNoIndex where it holds none (its springs are zero). Empty when no
+  // effect with a spring is on.
+  std::vector<std::uint32_t> slot;
   // With periodic axes, which image of j each pair is (PairImages): the
   // pair's separation is x_i - x_j + shift[image[k]]. Empty without
   // periodic axes, and for the mesh lists (meshes are not imaged).

@@ -12,6 +12,7 @@
 #include "solver/mesh.hpp"
 #include "solver/pair_list.hpp"
 #include "solver/particles.hpp"
+#include "solver/spring_pool.hpp"
 #include "solver/world_state.hpp"
 
 namespace tinydem {
@@ -265,8 +266,10 @@ class World {
   double drag_coeff_ = 0;   // 6 pi eta: gamma_v = 6 pi eta R / m (Stokes, any density)
 
   // The candidate contacts with their springs (docs/physics.md section 12),
-  // and what they were built from.
+  // and what they were built from: the springs of the sphere pairs are in
+  // springs_, for the pairs that touch.
   PairList pairs_, mesh_pairs_;
+  SpringPool springs_;
   std::vector<Vec3> x_built_;        // positions at the last build
   std::vector<Element> mesh_built_;  // mesh at the last build
   double binned_r_max_ = 0;          // largest radius at the last build

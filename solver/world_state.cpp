@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/spring_pool.hpp"
 #include "solver/world.hpp"
 
 namespace tinydem {
@@ -9,6 +10,7 @@ WorldState World::state() const {
   WorldState s;
   s.particles = particles_;
   s.pairs = pairs_;
+  pairs_from_pool(pairs_, springs_, s.pairs);  // a state holds the springs by pair
   s.mesh_pairs = mesh_pairs_;
   s.x_built = x_built_;
   s.mesh = mesh_;
@@ -39,6 +41,7 @@ void World::restore(const WorldState& s) {
   force_.assign(particles_.size(), Vec3{});
   torque_.assign(particles_.size(), Vec3{});
   pairs_ = s.pairs;
+  pool_from_pairs(pairs_, springs_, config_.effects);
   mesh_pairs_ = s.mesh_pairs;
   x_built_ = s.x_built;
   mesh_ = s.mesh;

@@ -65,6 +65,7 @@ void World::compute_forces() {
   const std::size_t n = p.size();
   const double dt = config_.dt;
   const Vec3 n_coincident{0, 0, 1};
+  constexpr bool kSprings = EffectSet::sliding || EffectSet::rolling || EffectSet::twisting;
   force_.assign(n, Vec3{});
   if constexpr (EffectSet::rotation) torque_.assign(n, Vec3{});
   later_reaction_F_.resize(pairs_.size());
@@ -82,13 +83,17 @@ void World::compute_forces() {
         const ContactGeometry g =
             contact_geometry<Partner::Sphere>(d, dist2, p.R[i], p.R[j], p.inv_m[i], p.inv_m[j], n_coincident);
         ContactSprings springs;
-        if constexpr (EffectSet::sliding) springs.u_s = &pairs_.u_s[k];
-        if constexpr (EffectSet::rolling) springs.u_r = &pairs_.u_r[k];
-        if constexpr (EffectSet::twisting) springs.u_t = &pairs_.u_t[k];
+        if constexpr (kSprings) {
+          std::uint32_t& e = pairs_.slot[k];
+          if (e == kNoIndex) e = springs_.add();  // it begins to touch: springs from zero
+          if constexpr (EffectSet::sliding) springs.u_s = &springs_.entry[e].u_s;
+          if constexpr (EffectSet::rolling) springs.u_r = &springs_.entry[e].u_r;
+          if constexpr (EffectSet::twisting) springs.u_t = &springs_.entry[e].u_t;
+        }
         // The law of the two materials (section 4.4).
         res = contact_force<EffectSet>(g, law_between(i, j), p.v[i] - p.v[j], p.w[i], p.w[j], dt, springs);
       } else {
-        pairs_.erase_history(k);  // within the skin, not touching
+        if constexpr (kSprings) pairs_.slot[k] = kNoIndex;  // within the skin, not touching: springs dropped
       }
       force_[i] += res.F;
       if constexpr (EffectSet::rotation) torque_[i] += res.T_i;

@@ -182,6 +182,7 @@ TEST_CASE("contact batches: padding repeats the last pair up to whole vectors", 
   PairBatch b;
   for (int l = 0; l < 5; ++l) {
     b.i[l] = std::uint32_t(l), b.j[l] = std::uint32_t(10 + l), b.k[l] = std::uint32_t(20 + l);
+    b.slot[l] = std::uint32_t(30 + l);
     b.deferred[l] = kNoIndex, b.d.set(l, {double(l), 0, 0}), b.dist2[l] = double(l * l);
   }
   b.count = 5;
@@ -191,6 +192,7 @@ TEST_CASE("contact batches: padding repeats the last pair up to whole vectors", 
     CHECK(b.i[l] == 4);
     CHECK(b.j[l] == 14);
     CHECK(b.k[l] == 24);
+    CHECK(b.slot[l] == 34);
     CHECK(b.dist2[l] == 16);
   }
   PairBatch empty;

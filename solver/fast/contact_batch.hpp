@@ -11,6 +11,8 @@
 
 #include "solver/contact.hpp"
 #include "solver/fast/lanes.hpp"
+#include "solver/pair_list.hpp"
+#include "solver/spring_pool.hpp"
 
 namespace tinydem {
 
@@ -46,6 +48,7 @@ struct PairBatch {
   int count = 0;
   // where each pair came from, for the scatter
   std::uint32_t k[kBatch], i[kBatch], j[kBatch];
+  std::uint32_t slot[kBatch];      // the pair's springs in the SpringPool, kNoIndex: none yet (zero)
   std::uint32_t deferred[kBatch];  // where the reaction on j goes (StepMachinery::deferred_F), kNoIndex: straight to j
   // in: d = x_i - x_j, |d|^2, radii, inverse masses, v_i - v_j, w_i, w_j
   Lanes3<kBatch> d, dv, w_i, w_j;
@@ -73,19 +76,22 @@ inline void pad_to_vectors(PairBatch& b) {
   const int l = b.count - 1;
   while (b.count % kVectorLanes != 0) {
     const int m = b.count++;
-    b.k[m] = b.k[l], b.i[m] = b.i[l], b.j[m] = b.j[l], b.deferred[m] = b.deferred[l];
+    b.k[m] = b.k[l], b.i[m] = b.i[l], b.j[m] = b.j[l], b.deferred[m] = b.deferred[l], b.slot[m] = b.slot[l];
     b.d.set(m, b.d.get(l));
     b.dist2[m] = b.dist2[l];
   }
 }
 
 // Where the lanes of a PairBatch read their state: the particle arrays, by
-// the lane's i and j, and the springs of the pair list, by its k.
+// the lane's i and j, and the springs, by the lane's slot in the chunks of
+// the SpringPool (solver/spring_pool.hpp).
+// What a pair that holds no entry reads.
+inline constexpr SpringEntry kNoSprings{};
+
 struct PairSources {
   const Vec3 *v, *w;
   const double *R, *inv_m;
-  const Vec3 *u_s, *u_r;
-  const double* u_t;
+  const SpringEntry* const* springs;
   // With a table of laws: each particle's material, and how many there are
   // (the law of materials a, b is entry a M + b).
   const std::uint8_t* material;
@@ -112,7 +118,7 @@ template <class EffectSet, bool kTable>
 #pragma clang loop vectorize(disable)
 #endif
   for (int l = 0; l < count; ++l) {
-    const std::uint32_t i = b.i[l], j = b.j[l], k = b.k[l];
+    const std::uint32_t i = b.i[l], j = b.j[l];
     b.R_i[l] = src.R[i], b.R_j[l] = src.R[j];
     b.inv_m_i[l] = src.inv_m[i], b.inv_m_j[l] = src.inv_m[j];
     b.dv.x[l] = src.v[i].x - src.v[j].x, b.dv.y[l] = src.v[i].y - src.v[j].y, b.dv.z[l] = src.v[i].z - src.v[j].z;
@@ -120,9 +126,15 @@ template <class EffectSet, bool kTable>
       b.w_i.x[l] = src.w[i].x, b.w_i.y[l] = src.w[i].y, b.w_i.z[l] = src.w[i].z;
       b.w_j.x[l] = src.w[j].x, b.w_j.y[l] = src.w[j].y, b.w_j.z[l] = src.w[j].z;
     }
-    if constexpr (EffectSet::sliding) b.u_s.x[l] = src.u_s[k].x, b.u_s.y[l] = src.u_s[k].y, b.u_s.z[l] = src.u_s[k].z;
-    if constexpr (EffectSet::rolling) b.u_r.x[l] = src.u_r[k].x, b.u_r.y[l] = src.u_r[k].y, b.u_r.z[l] = src.u_r[k].z;
-    if constexpr (EffectSet::twisting) b.u_t[l] = src.u_t[k];
+    if constexpr (EffectSet::sliding || EffectSet::rolling || EffectSet::twisting) {
+      // A pair that began to touch in this step holds no entry: zero springs.
+      const std::uint32_t s = b.slot[l];
+      const SpringEntry& u = s == kNoIndex ? kNoSprings
+                                           : src.springs[s >> ChunkedArray<SpringEntry>::kShift][s & ChunkedArray<SpringEntry>::kMask];
+      if constexpr (EffectSet::sliding) b.u_s.x[l] = u.u_s.x, b.u_s.y[l] = u.u_s.y, b.u_s.z[l] = u.u_s.z;
+      if constexpr (EffectSet::rolling) b.u_r.x[l] = u.u_r.x, b.u_r.y[l] = u.u_r.y, b.u_r.z[l] = u.u_r.z;
+      if constexpr (EffectSet::twisting) b.u_t[l] = u.u_t;
+    }
     if constexpr (kTable) b.law[l] = src.material[i] * src.materials + src.material[j];
   }
 }

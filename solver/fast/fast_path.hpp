@@ -37,6 +37,8 @@ struct FastPath {
   static bool parallel_step(const World& w, std::int64_t blocks);  // a team of threads for this step (parallel_min)
   static std::size_t reset_thread_scratch(StepMachinery& m);       // returns the thread count it is sized for
   static MotionTally merged_thread_tallies(const StepMachinery& m);
+  // The springs of the pairs that began to touch in the step into the pool.
+  static void add_new_springs(World& w);
   static void finish_step(World& w, const MotionTally& tally);
   static double step_drift(const World& w);
   static MotionTally displacement_tally(const World& w);

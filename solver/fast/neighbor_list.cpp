@@ -333,6 +333,27 @@ void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins
   });
 }
 
+namespace {
+// Pair k of fresh row i in the old list: its index there, or kNoIndex;
+// reversed when the old list had it as (j, i).
+std::uint32_t old_pair(const PairList& old, const PairList& fresh, const std::vector<std::uint32_t>& old_index,
+                       bool symmetric, std::uint32_t oi, std::uint32_t k, bool& reversed) {
+  std::uint32_t row = oi, key = fresh.other[k];
+  reversed = false;
+  if (symmetric) {
+    key = old_index[key];
+    if (key == kNoIndex) return kNoIndex;
+    reversed = key < row;
+    if (reversed) std::swap(key, row);
+  }
+  if (row >= old.rows()) return kNoIndex;
+  const auto first = old.other.begin() + old.start[row], last = old.other.begin() + old.start[row + 1];
+  const auto it = std::lower_bound(first, last, key);
+  if (it == last || *it != key) return kNoIndex;
+  return std::uint32_t(it - old.other.begin());
+}
+}  // namespace
+
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric) {
   if (fresh.u_s.empty() && fresh.u_r.empty() && fresh.u_t.empty()) return;
@@ -346,25 +367,43 @@ void carry_history(const PairList& old, PairList& fresh, const std::vector<std::
       for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
         fresh.erase_history(k);
         if (oi == kNoIndex || (!s && !r && !t)) continue;
-        std::uint32_t row = oi, key = fresh.other[k];
-        bool reversed = false;  // the old list had the pair as (j, i)
-        if (symmetric) {
-          key = old_index[key];
-          if (key == kNoIndex) continue;
-          reversed = key < row;
-          if (reversed) std::swap(key, row);
-        }
-        if (row >= old.rows()) continue;
-        const auto first = old.other.begin() + old.start[row], last = old.other.begin() + old.start[row + 1];
-        const auto it = std::lower_bound(first, last, key);
-        if (it == last || *it != key) continue;
-        const std::size_t ko = std::size_t(it - old.other.begin());
+        bool reversed;
+        const std::uint32_t ko = old_pair(old, fresh, old_index, symmetric, oi, k, reversed);
+        if (ko == kNoIndex) continue;
         // The sliding spring integrates v_i - v_j at the contact and turns
         // sign with the pair (docs/physics.md section 6.1); the rolling and
         // twisting springs do not.
         if (s) fresh.u_s[k] = reversed ? -old.u_s[ko] : old.u_s[ko];
         if (r) fresh.u_r[k] = old.u_r[ko];
         if (t) fresh.u_t[k] = old.u_t[ko];
+      }
+    }
+  });
+}
+
+void carry_slots(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
+                 SpringPool& pool) {
+  if (!pool.any()) {
+    fresh.slot.clear();
+    return;
+  }
+  fresh.slot.resize(fresh.size());
+  const bool carry = old.slot.size() == old.size();
+  const std::size_t n = fresh.rows();
+  for_each_chunk(chunks_of(n), n > kParallelMin, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      const std::uint32_t oi = old_index[i];
+      for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
+        fresh.slot[k] = kNoIndex;
+        if (oi == kNoIndex || !carry) continue;
+        bool reversed;
+        const std::uint32_t ko = old_pair(old, fresh, old_index, true, oi, k, reversed);
+        if (ko == kNoIndex) continue;
+        const std::uint32_t s = old.slot[ko];
+        fresh.slot[k] = s;
+        // As in carry_history: only the sliding spring turns sign. Each
+        // entry belongs to one pair, which no other chunk touches.
+        if (s != kNoIndex && reversed && pool.sliding) pool.entry[s].u_s = -pool.entry[s].u_s;
       }
     }
   });

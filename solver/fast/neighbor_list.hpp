@@ -12,6 +12,7 @@
 #include "solver/mesh.hpp"
 #include "solver/pair_list.hpp"
 #include "solver/particles.hpp"
+#include "solver/spring_pool.hpp"
 
 namespace tinydem {
 
@@ -60,5 +61,12 @@ void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins
 // (docs/physics.md section 6.1).
 void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
                    bool symmetric);
+
+// The same for the sphere pairs of a World, whose springs are in pool
+// (solver/spring_pool.hpp): fresh.slot from old.slot, a pair present in
+// both lists keeping its entry, the others holding none; a reversed pair
+// has its sliding spring negated in the pool.
+void carry_slots(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
+                 SpringPool& pool);
 
 }  // namespace tinydem

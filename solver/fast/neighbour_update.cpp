@@ -12,6 +12,7 @@
 #include "solver/effects.hpp"
 #include "solver/fast/fast_path.hpp"
 #include "solver/fast/neighbor_list.hpp"
+#include "solver/fast/spring_order.hpp"
 #include "solver/fast/step_machinery.hpp"
 #include "solver/mesh_contact.hpp"
 #include "solver/timestep.hpp"
@@ -158,8 +159,9 @@ void World::rebuild(bool sort) {
     build_pair_list_periodic(m.grid, m.bins, particles_, config_.skin, images_, pairs_, m.list_scratch);
   else
     build_pair_list(m.grid, m.bins, particles_, config_.skin, pairs_, m.list_scratch);
-  pairs_.size_history(config_.effects);
-  carry_history(m.old_pairs, pairs_, old_index, true);
+  springs_.set_effects(config_.effects);
+  carry_slots(m.old_pairs, pairs_, old_index, springs_);
+  order_springs(pairs_, springs_);
 
   if (config_.effects & kMesh) {
     if (grid_changed || mesh_dirty_) bin_elements(m.grid, mesh_, r_max, config_.skin, m.element_bins);
@@ -250,11 +252,17 @@ void FastPath::build_blocks(World& w) {
     m.receiver[entry] = target[c];
   }
   // resize, not assign: assign would reallocate to the exact size whenever
-  // the count grows. Not zeroed: every step writes every entry before it is
-  // read (zeroed here by one thread, the other thread's entries would be
-  // fetched from this thread's cache at the next step).
+  // the count grows. Zeroed on both threads, each about the half of the
+  // entries its blocks receive: a pair apart at the first step of the lists
+  // then adds nothing, written or not.
   m.deferred_F.resize(target.size());
   m.deferred_T.resize((w.config_.effects & kRotation) ? target.size() : 0);
+  const bool rotation = !m.deferred_T.empty();
+#pragma omp parallel for schedule(static) if (std::int64_t(target.size()) > kParallelMin)
+  for (std::int64_t e = 0; e < std::int64_t(target.size()); ++e) {
+    m.deferred_F[std::size_t(e)] = {};
+    if (rotation) m.deferred_T[std::size_t(e)] = {};
+  }
   m.mesh_rows.clear();
   m.mesh_row_gap.clear();
   if (mesh_pairs.rows() == n)
@@ -349,8 +357,10 @@ World::Memory World::memory() const {
   for (const StepMachinery::ThreadScratch& t : s.thread_scratch) m.particles += bytes(t.f) + bytes(t.t);
   for (const PairList* l : {&pairs_, &mesh_pairs_, &s.old_pairs, &s.old_mesh_pairs}) {
     m.pair_lists += list_bytes(*l);
-    m.springs += spring_bytes(*l);
+    m.springs += spring_bytes(*l) + bytes(l->slot);
   }
+  m.springs += springs_.bytes();
+  for (const StepMachinery::ThreadScratch& t : s.thread_scratch) m.springs += bytes(t.new_springs);
   m.bins = bin_bytes(s.bins) + bin_bytes(s.element_bins);
   m.blocks = bytes(s.first_cross_pair) + bytes(s.deferred_of) + bytes(s.receiver) + bytes(s.first_deferred) +
              bytes(s.deferred_F) + bytes(s.deferred_T) + bytes(s.mesh_rows) + bytes(s.mesh_row_gap) +

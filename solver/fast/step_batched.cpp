@@ -49,6 +49,37 @@ MotionTally FastPath::merged_thread_tallies(const StepMachinery& m) {
   return all;
 }
 
+namespace {
+constexpr std::size_t kKeptNewSprings = 4096;
+}  // namespace
+
+void FastPath::add_new_springs(World& w) {
+  StepMachinery& m = *w.machinery_;
+  std::vector<StepMachinery::NewSpring>& all = m.thread_scratch[0].new_springs;
+  for (std::size_t t = 1; t < m.thread_scratch.size(); ++t) {
+    std::vector<StepMachinery::NewSpring>& more = m.thread_scratch[t].new_springs;
+    all.insert(all.end(), more.begin(), more.end());
+    more.clear();
+  }
+  if (all.empty()) return;
+  // In pair order, whichever thread found them: the pool's layout is then
+  // the same on any thread count.
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.k < b.k; });
+  SpringPool& pool = w.springs_;
+  for (const StepMachinery::NewSpring& n : all) {
+    const std::uint32_t s = pool.add();
+    if (pool.sliding) pool.entry[s].u_s = n.u_s;
+    if (pool.rolling) pool.entry[s].u_r = n.u_r;
+    if (pool.twisting) pool.entry[s].u_t = n.u_t;
+    w.pairs_.slot[n.k] = s;
+  }
+  all.clear();
+  // A step where many contacts formed at once (the first of a run) leaves
+  // no large buffers behind.
+  for (StepMachinery::ThreadScratch& t : m.thread_scratch)
+    if (t.new_springs.capacity() > kKeptNewSprings) std::vector<StepMachinery::NewSpring>().swap(t.new_springs);
+}
+
 // How far any particle may have moved relative to the mesh since the build:
 // infinite once the mesh has moved (its faces are no longer where the rows'
 // gaps were measured).

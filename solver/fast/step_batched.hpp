@@ -51,8 +51,7 @@ struct PairLoop {
   const std::uint32_t *start, *other, *deferred_of;
   Vec3 *deferred_F, *deferred_T;
   const PairImages& images;
-  Vec3 *u_s, *u_r;  // the springs, of the effects on
-  double* u_t;
+  std::uint32_t* slot;        // each pair's springs in the SpringPool (PairList::slot)
   StepMachinery::Held* held;  // StepMachinery::pair_held
 };
 
@@ -66,13 +65,14 @@ struct PairLoop {
 // are apart, in no pattern, and such a branch mispredicts. Every candidate
 // is written into the next free lane, and only a touching one advances the
 // count (the next candidate overwrites a lane left behind). A pair apart
-// has its springs erased and its deferred reaction zeroed only when they
-// may hold something (pair_held): at the step it separates, or the first
-// step of new lists; a branch that is nearly always not taken.
+// gives up its springs' entry and has its deferred reaction zeroed only
+// when they may hold something (pair_held): at the step it separates, or
+// the first step of new lists; a branch that is nearly always not taken.
 template <class EffectSet, bool kPeriodic>
 [[gnu::always_inline]] inline bool collect_touching(const PairLoop& a, std::size_t hi, PairList& pairs,
                                                     PairCursor& cursor, PairBatch& batch) {
   using Held = StepMachinery::Held;
+  constexpr bool kSprings = EffectSet::sliding || EffectSet::rolling || EffectSet::twisting;
   std::uint32_t k = cursor.k, cross_pair = cursor.cross_pair;
   int count = batch.count;  // in a register: stores into the lanes could alias the member
   [[maybe_unused]] const std::uint8_t* const image = kPeriodic ? pairs.image.data() : nullptr;
@@ -97,13 +97,23 @@ template <class EffectSet, bool kPeriodic>
       batch.deferred[count] = s;
       batch.d.set(count, d);
       batch.dist2[count] = dist2;
+      // With springs, a pair holds an entry exactly when it touched at the
+      // last step (add_new_springs gives one to each that began to): the
+      // entry says what pair_held would.
+      [[maybe_unused]] std::uint32_t e = kNoIndex;
+      if constexpr (kSprings) e = batch.slot[count] = a.slot[k];
       count += touching;
-      const bool erase = !touching & (a.held[k] == Held::maybe);
-      a.held[k] = touching ? Held::maybe : Held::no;
-      if (erase) {  // within the skin, no longer touching: its springs erased
-        if constexpr (EffectSet::sliding) a.u_s[k] = {};
-        if constexpr (EffectSet::rolling) a.u_r[k] = {};
-        if constexpr (EffectSet::twisting) a.u_t[k] = 0;
+      bool erase;
+      if constexpr (kSprings) {
+        // Apart and holding an entry, as one test of one word: written as
+        // two, the compiler branches on touching, which mispredicts.
+        erase = (e | (0u - std::uint32_t(touching))) != kNoIndex;
+      } else {
+        erase = !touching & (a.held[k] == Held::maybe);
+        a.held[k] = touching ? Held::maybe : Held::no;
+      }
+      if (erase) {  // within the skin, no longer touching: its springs dropped (zero)
+        if constexpr (kSprings) a.slot[k] = kNoIndex;
         if (s != kNoIndex) {
           a.deferred_F[s] = {};
           if constexpr (EffectSet::rotation) a.deferred_T[s] = {};
@@ -135,6 +145,7 @@ void FastPath::step_family(World& w) {
 
 template <class EffectSet>
 void FastPath::step(World& w) {
+  constexpr bool kSprings = EffectSet::sliding || EffectSet::rolling || EffectSet::twisting;
   StepMachinery& m = *w.machinery_;
   Particles& p = w.particles_;
   PairList& pairs = w.pairs_;
@@ -150,9 +161,12 @@ void FastPath::step(World& w) {
     s.f.resize(B);
     if constexpr (EffectSet::rotation) s.t.resize(B);
   }
-  const PairSources sources{p.v.data(),      p.w.data(),         p.R.data(),
-                            p.inv_m.data(),  pairs.u_s.data(),   pairs.u_r.data(),
-                            pairs.u_t.data(), p.material.data(), std::uint32_t(w.material_count())};
+  SpringPool& pool = w.springs_;
+  SpringEntry* const* const springs = pool.entry.table();
+  constexpr unsigned kShift = ChunkedArray<SpringEntry>::kShift;
+  constexpr std::size_t kMask = ChunkedArray<SpringEntry>::kMask;
+  const PairSources sources{p.v.data(), p.w.data(), p.R.data(), p.inv_m.data(), springs,
+                            p.material.data(), std::uint32_t(w.material_count())};
   // One law, or a table of them (docs/physics.md section 4.4): decided
   // once per batch, never per pair.
   const bool table = w.several_laws_;
@@ -166,9 +180,7 @@ void FastPath::step(World& w) {
   const std::uint32_t* const deferred_of = m.deferred_of.data();
   Vec3* const deferred_F = m.deferred_F.data();
   Vec3* const deferred_T = m.deferred_T.data();
-  Vec3* const u_s = pairs.u_s.data();
-  Vec3* const u_r = pairs.u_r.data();
-  double* const u_t = pairs.u_t.data();
+  std::uint32_t* const slot = pairs.slot.data();
   StepMachinery::Held* const held = m.pair_held.data();
   const PairImages& images = w.images_;
 
@@ -199,6 +211,8 @@ void FastPath::step(World& w) {
       PairBatch batch;
       auto run_batch = [&] {
         const int count = batch.count;
+        [[maybe_unused]] std::uint16_t began[kBatch];
+        [[maybe_unused]] int new_lanes = 0;
         pad_to_vectors(batch);
         if (table) {
           gather_lanes<LawEffects<EffectSet>, true>(batch, sources);
@@ -208,7 +222,7 @@ void FastPath::step(World& w) {
           contact_forces<LawEffects<EffectSet>, false>(batch, &w.particle_law_, dt);
         }
         for (int l = 0; l < count; ++l) {
-          const std::uint32_t i = batch.i[l], j = batch.j[l], k = batch.k[l], s = batch.deferred[l];
+          const std::uint32_t i = batch.i[l], j = batch.j[l], s = batch.deferred[l];
           const Vec3 F = batch.F.get(l);
           f[i] += F;
           if constexpr (EffectSet::rotation) t[i] += batch.T_i.get(l);
@@ -219,17 +233,30 @@ void FastPath::step(World& w) {
             deferred_F[s] = F;
             if constexpr (EffectSet::rotation) deferred_T[s] = batch.T_j.get(l);
           }
-          if constexpr (EffectSet::sliding) u_s[k] = batch.u_s.get(l);
-          if constexpr (EffectSet::rolling) u_r[k] = batch.u_r.get(l);
-          if constexpr (EffectSet::twisting) u_t[k] = batch.u_t[l];
+          if constexpr (kSprings) {
+            const std::uint32_t e = batch.slot[l];
+            if (e != kNoIndex) {
+              SpringEntry& u = springs[e >> kShift][e & kMask];
+              if constexpr (EffectSet::sliding) u.u_s = batch.u_s.get(l);
+              if constexpr (EffectSet::rolling) u.u_r = batch.u_r.get(l);
+              if constexpr (EffectSet::twisting) u.u_t = batch.u_t[l];
+            } else {  // began to touch: an entry after the step (below, out of this loop)
+              began[new_lanes++] = std::uint16_t(l);
+            }
+          }
         }
+        if constexpr (kSprings)
+          for (int q = 0; q < new_lanes; ++q) {
+            const int l = began[q];
+            scratch.new_springs.push_back({batch.k[l], batch.u_s.get(l), batch.u_r.get(l), batch.u_t[l]});
+          }
         batch.count = 0;
       };
       // The block's pairs, batch by batch: collect_touching fills the batch
       // and says whether it stopped because the batch was full. Periodic
       // or not is decided once per batch, never per pair.
       PairCursor cursor{lo, start[lo], m.first_cross_pair[b]};
-      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images, u_s, u_r, u_t, held};
+      const PairLoop loop{x, R, start, other, deferred_of, deferred_F, deferred_T, images, slot, held};
       for (;;) {
         const bool full = images.axes ? collect_touching<EffectSet, true>(loop, hi, pairs, cursor, batch)
                                       : collect_touching<EffectSet, false>(loop, hi, pairs, cursor, batch);
@@ -243,6 +270,7 @@ void FastPath::step(World& w) {
     }
   }
   assert(readers.complete());
+  if constexpr (kSprings) add_new_springs(w);
   finish_step(w, merged_thread_tallies(m));
 }
 

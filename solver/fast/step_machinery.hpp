@@ -42,8 +42,8 @@ struct StepMachinery {
   std::vector<std::uint32_t> receiver;          // entry -> the particle that receives it (ascending)
   std::vector<std::uint32_t> first_deferred;    // per block, the first entry its particles receive
   std::vector<Vec3> deferred_F, deferred_T;
-  // Per pair of the list: no when its springs and its deferred reaction are
-  // known to be zero (it was apart at the last step), maybe when they may
+  // Per pair of the list: no when it holds no springs and its deferred
+  // reaction is known to be zero (it was apart at the last step), maybe when they may
   // hold something (it touched at the last step, or the lists are new:
   // build_blocks sets every pair to maybe). The pair loop erases a pair
   // apart only when it is maybe, so that the erasing is a branch almost
@@ -60,9 +60,18 @@ struct StepMachinery {
   // is integrated by this thread right after its forces. These stay in the
   // core's cache; the whole-world force arrays would go out to memory and
   // back every step.
+  // And the springs of the pairs that began to touch in this step, which
+  // hold no entry in the pool yet: they get one after the step, in pair
+  // order (FastPath::add_new_springs).
+  struct NewSpring {
+    std::uint32_t k;
+    Vec3 u_s, u_r;
+    double u_t;
+  };
   struct alignas(64) ThreadScratch {
     MotionTally tally;
     std::vector<Vec3> f, t;
+    std::vector<NewSpring> new_springs;
   };
   std::vector<ThreadScratch> thread_scratch;
 
