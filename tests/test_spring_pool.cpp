@@ -30,7 +30,7 @@ SpringEntry entry_for(std::uint32_t tag) {
 
 bool same_bits(const PairList& a, const PairList& b) {
   auto eq = [](const auto& x, const auto& y) {
-    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0);
   };
   return eq(a.u_s, b.u_s) && eq(a.u_r, b.u_r) && eq(a.u_t, b.u_t);
 }
