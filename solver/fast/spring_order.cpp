@@ -6,7 +6,6 @@
 namespace tinydem {
 
 namespace {
-void swap_entries(SpringPool& pool, std::size_t a, std::size_t b) { std::swap(pool.entry[a], pool.entry[b]); }
 // The pool is put back in order once more than 1 / kOutOfPlace of its live
 // entries are out of place.
 constexpr std::uint32_t kOutOfPlace = 8;
@@ -34,7 +33,7 @@ void order_by_cycles(PairList& fresh, SpringPool& pool) {
   for (std::uint32_t s = 0; s < pool.used; ++s)
     while (target[s] != s) {
       const std::uint32_t u = target[s];
-      swap_entries(pool, s, u);
+      std::swap(pool.entry[s], pool.entry[u]);
       std::swap(target[s], target[u]);
     }
   pool.used = pool.ordered = live;

@@ -68,9 +68,7 @@ void FastPath::add_new_springs(World& w) {
   SpringPool& pool = w.springs_;
   for (const StepMachinery::NewSpring& n : all) {
     const std::uint32_t s = pool.add();
-    if (pool.sliding) pool.entry[s].u_s = n.u_s;
-    if (pool.rolling) pool.entry[s].u_r = n.u_r;
-    if (pool.twisting) pool.entry[s].u_t = n.u_t;
+    pool.entry[s] = n.springs;
     w.pairs_.slot[n.k] = s;
   }
   all.clear();

@@ -248,7 +248,11 @@ void FastPath::step(World& w) {
         if constexpr (kSprings)
           for (int q = 0; q < new_lanes; ++q) {
             const int l = began[q];
-            scratch.new_springs.push_back({batch.k[l], batch.u_s.get(l), batch.u_r.get(l), batch.u_t[l]});
+            StepMachinery::NewSpring n{batch.k[l], {}};
+            if constexpr (EffectSet::sliding) n.springs.u_s = batch.u_s.get(l);
+            if constexpr (EffectSet::rolling) n.springs.u_r = batch.u_r.get(l);
+            if constexpr (EffectSet::twisting) n.springs.u_t = batch.u_t[l];
+            scratch.new_springs.push_back(n);
           }
         batch.count = 0;
       };

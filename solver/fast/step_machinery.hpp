@@ -12,6 +12,7 @@
 #include "solver/fast/integrator_lanes.hpp"
 #include "solver/fast/neighbor_list.hpp"
 #include "solver/pair_list.hpp"
+#include "solver/spring_pool.hpp"
 #include "solver/vec3.hpp"
 
 namespace tinydem {
@@ -65,8 +66,7 @@ struct StepMachinery {
   // order (FastPath::add_new_springs).
   struct NewSpring {
     std::uint32_t k;
-    Vec3 u_s, u_r;
-    double u_t;
+    SpringEntry springs;  // of the effects on; the others zero
   };
   struct alignas(64) ThreadScratch {
     MotionTally tally;
