@@ -38,9 +38,8 @@ Energies World::energies() const {
       ContactGeometry g;
       if (!pair_geometry(i, k, j, g)) continue;
       const std::uint32_t slot = k < pairs_.slot.size() ? pairs_.slot[k] : kNoIndex;
-      const SpringEntry u = slot != kNoIndex ? springs_.entry[slot] : SpringEntry{};
-      e.elastic += contact_elastic_energy(g, law_between(i, j), springs_.sliding ? u.u_s : Vec3{},
-                                          springs_.rolling ? u.u_r : Vec3{}, springs_.twisting ? u.u_t : 0.0);
+      const SpringEntry u = slot != kNoIndex ? springs_.get(slot) : SpringEntry{};  // zero for the effects off
+      e.elastic += contact_elastic_energy(g, law_between(i, j), u.u_s, u.u_r, u.u_t);
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, g.delta / std::min(particles_.R[i], particles_.R[j]));
       ++e.contacts;
     }
@@ -95,10 +94,9 @@ std::vector<ContactReport> World::contacts() const {
         if (!pair_geometry(i, k, j, g)) continue;
         // Copies of the springs: the report changes nothing.
         const std::uint32_t slot = k < pairs_.slot.size() ? pairs_.slot[k] : kNoIndex;
-        const bool held = slot != kNoIndex;
-        Vec3 u_s = held && springs_.sliding ? springs_.entry[slot].u_s : Vec3{};
-        Vec3 u_r = held && springs_.rolling ? springs_.entry[slot].u_r : Vec3{};
-        double u_t = held && springs_.twisting ? springs_.entry[slot].u_t : 0.0;
+        SpringEntry u = slot != kNoIndex ? springs_.get(slot) : SpringEntry{};
+        Vec3 &u_s = u.u_s, &u_r = u.u_r;
+        double& u_t = u.u_t;
         ContactSprings springs;
         if constexpr (EffectSet::sliding) springs.u_s = &u_s;
         if constexpr (EffectSet::rolling) springs.u_r = &u_r;

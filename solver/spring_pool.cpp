@@ -22,16 +22,17 @@ void pool_from_pairs(PairList& pairs, SpringPool& pool, unsigned effects) {
   pairs.slot.assign(P, kNoIndex);
   std::uint32_t live = 0;
   for (std::size_t k = 0; k < P; ++k)
-    if ((pool.sliding && bits(pairs.u_s, k)) || (pool.rolling && bits(pairs.u_r, k)) ||
-        (pool.twisting && bits(pairs.u_t, k)))
+    if (bits(pairs.u_s, k) || bits(pairs.u_r, k) || bits(pairs.u_t, k))
       pairs.slot[k] = live++;
   pool.reserve(live);
   for (std::size_t k = 0; k < P; ++k) {
     const std::uint32_t s = pairs.slot[k];
     if (s == kNoIndex) continue;
-    if (pool.sliding) pool.entry[s].u_s = k < pairs.u_s.size() ? pairs.u_s[k] : Vec3{};
-    if (pool.rolling) pool.entry[s].u_r = k < pairs.u_r.size() ? pairs.u_r[k] : Vec3{};
-    if (pool.twisting) pool.entry[s].u_t = k < pairs.u_t.size() ? pairs.u_t[k] : 0.0;
+    SpringEntry e;
+    if (k < pairs.u_s.size()) e.u_s = pairs.u_s[k];
+    if (k < pairs.u_r.size()) e.u_r = pairs.u_r[k];
+    if (k < pairs.u_t.size()) e.u_t = pairs.u_t[k];
+    pool.put(s, e);
   }
   pool.used = pool.ordered = live;
   pairs.u_s.clear(), pairs.u_r.clear(), pairs.u_t.clear();
@@ -40,17 +41,19 @@ void pool_from_pairs(PairList& pairs, SpringPool& pool, unsigned effects) {
 
 void pairs_from_pool(const PairList& pairs, const SpringPool& pool, PairList& out) {
   const std::size_t P = pairs.size();
-  out.u_s.assign(pool.sliding ? P : 0, Vec3{});
-  out.u_r.assign(pool.rolling ? P : 0, Vec3{});
-  out.u_t.assign(pool.twisting ? P : 0, 0.0);
+  const SpringLayout& L = pool.layout();
+  out.u_s.assign(L.sliding != SpringLayout::kOff ? P : 0, Vec3{});
+  out.u_r.assign(L.rolling != SpringLayout::kOff ? P : 0, Vec3{});
+  out.u_t.assign(L.twisting != SpringLayout::kOff ? P : 0, 0.0);
   out.slot.clear();
   if (pairs.slot.size() != P) return;
   for (std::size_t k = 0; k < P; ++k) {
     const std::uint32_t s = pairs.slot[k];
     if (s == kNoIndex) continue;
-    if (pool.sliding) out.u_s[k] = pool.entry[s].u_s;
-    if (pool.rolling) out.u_r[k] = pool.entry[s].u_r;
-    if (pool.twisting) out.u_t[k] = pool.entry[s].u_t;
+    const SpringEntry e = pool.get(s);
+    if (!out.u_s.empty()) out.u_s[k] = e.u_s;
+    if (!out.u_r.empty()) out.u_r[k] = e.u_r;
+    if (!out.u_t.empty()) out.u_t[k] = e.u_t;
   }
 }
 

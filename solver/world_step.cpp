@@ -83,15 +83,20 @@ void World::compute_forces() {
         const ContactGeometry g =
             contact_geometry<Partner::Sphere>(d, dist2, p.R[i], p.R[j], p.inv_m[i], p.inv_m[j], n_coincident);
         ContactSprings springs;
+        constexpr SpringLayout kLayout = SpringLayout::of(EffectSet::bits);
+        SpringEntry u;  // the pair's springs, read from the pool and written back
+        std::uint32_t e = kNoIndex;
         if constexpr (kSprings) {
-          std::uint32_t& e = pairs_.slot[k];
-          if (e == kNoIndex) e = springs_.add();  // it begins to touch: springs from zero
-          if constexpr (EffectSet::sliding) springs.u_s = &springs_.entry[e].u_s;
-          if constexpr (EffectSet::rolling) springs.u_r = &springs_.entry[e].u_r;
-          if constexpr (EffectSet::twisting) springs.u_t = &springs_.entry[e].u_t;
+          e = pairs_.slot[k];
+          if (e == kNoIndex) e = pairs_.slot[k] = springs_.add();  // it begins to touch: springs from zero
+          u = kLayout.load(springs_.at(e));
+          if constexpr (EffectSet::sliding) springs.u_s = &u.u_s;
+          if constexpr (EffectSet::rolling) springs.u_r = &u.u_r;
+          if constexpr (EffectSet::twisting) springs.u_t = &u.u_t;
         }
         // The law of the two materials (section 4.4).
         res = contact_force<EffectSet>(g, law_between(i, j), p.v[i] - p.v[j], p.w[i], p.w[j], dt, springs);
+        if constexpr (kSprings) kLayout.store(springs_.at(e), u);
       } else {
         if constexpr (kSprings) pairs_.slot[k] = kNoIndex;  // within the skin, not touching: springs dropped
       }

@@ -42,19 +42,20 @@ struct Case {
   PairList list;
   SpringPool pool;
 };
-Case make_case(std::uint32_t P, double holding, std::uint32_t added, bool shuffled, std::uint32_t seed) {
+Case make_case(std::uint32_t P, double holding, std::uint32_t added, bool shuffled, std::uint32_t seed,
+               unsigned effects = kAll) {
   Case c;
   c.list.start = {0, P};
   c.list.other.resize(P);
   std::iota(c.list.other.begin(), c.list.other.end(), 1u);
-  c.pool.set_effects(kAll);
+  c.pool.set_effects(effects);
   c.list.slot.assign(P, kNoIndex);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<std::uint32_t> holders;
   for (std::uint32_t k = 0; k < P; ++k)
     if (u(rng) < holding) holders.push_back(k);
-  for (std::uint32_t k : holders) c.list.slot[k] = c.pool.add(), c.pool.entry[c.list.slot[k]] = entry_for(k + 1);
+  for (std::uint32_t k : holders) c.list.slot[k] = c.pool.add(), c.pool.put(c.list.slot[k], entry_for(k + 1));
   c.pool.ordered = c.pool.used;
   // Some holders drop their entry (they separated).
   for (std::uint32_t k : holders)
@@ -62,7 +63,7 @@ Case make_case(std::uint32_t P, double holding, std::uint32_t added, bool shuffl
   // Pairs that began to touch get entries at the end, in pair order.
   for (std::uint32_t k = 0, n = 0; k < P && n < added; ++k)
     if (c.list.slot[k] == kNoIndex && u(rng) < 0.5)
-      c.list.slot[k] = c.pool.add(), c.pool.entry[c.list.slot[k]] = entry_for(k + 1), ++n;
+      c.list.slot[k] = c.pool.add(), c.pool.put(c.list.slot[k], entry_for(k + 1)), ++n;
   if (shuffled) {  // as after a re-sort: the list order no longer follows the pool's
     std::vector<std::uint32_t> perm(P);
     std::iota(perm.begin(), perm.end(), 0u);
@@ -113,7 +114,7 @@ TEST_CASE("spring pool: ordering keeps each pair's springs, on every path", "[sp
     few.list.other.assign(9000, 0);
     few.pool.set_effects(kAll);
     few.list.slot.assign(9000, kNoIndex);
-    for (std::uint32_t k = 0; k < 9000; ++k) few.list.slot[k] = few.pool.add(), few.pool.entry[k] = entry_for(k + 1);
+    for (std::uint32_t k = 0; k < 9000; ++k) few.list.slot[k] = few.pool.add(), few.pool.put(k, entry_for(k + 1));
     few.pool.ordered = few.pool.used;
     for (std::uint32_t k = 0; k < 9000; k += 100) few.list.slot[k] = kNoIndex;  // 90 dropped: 1%
     check_ordering(few, false);
@@ -121,10 +122,38 @@ TEST_CASE("spring pool: ordering keeps each pair's springs, on every path", "[sp
   SECTION("after a re-sort: by the permutation's cycles") {
     check_ordering(make_case(20000, 0.7, 500, true, 4), true);
   }
+  SECTION("entries of the effects on only: sliding, sliding and rolling") {
+    check_ordering(make_case(20000, 0.7, 3000, false, 7, kSliding), true);
+    check_ordering(make_case(20000, 0.7, 500, true, 8, kSliding | kRolling), true);
+    check_ordering(make_case(20000, 0.7, 0, false, 9, kRolling | kTwisting), true);
+  }
   SECTION("empty lists and empty pools") {
     check_ordering(make_case(0, 0.7, 0, false, 5), true);
     check_ordering(make_case(1000, 0.0, 0, false, 6), true);
   }
+}
+
+TEST_CASE("spring pool: an entry holds the springs of the effects on, and reads zero for the others", "[springs]") {
+  CHECK(SpringLayout::of(kAll).size == 7);
+  CHECK(SpringLayout::of(kSliding | kRolling).size == 6);
+  CHECK(SpringLayout::of(kSliding).size == 3);
+  CHECK(SpringLayout::of(kRotation | kMesh).size == 0);
+  SpringPool pool;
+  pool.set_effects(kSliding | kTwisting);
+  CHECK(pool.layout().size == 4);
+  const std::uint32_t a = pool.add(), b = pool.add();
+  pool.put(a, entry_for(5));
+  pool.put(b, entry_for(6));
+  const SpringEntry e = entry_for(5), got = pool.get(a);
+  CHECK(got.u_s == e.u_s);
+  CHECK(got.u_r == Vec3{});  // rolling is off: not held
+  CHECK(got.u_t == e.u_t);
+  CHECK(pool.get(b).u_t == entry_for(6).u_t);  // entries do not overlap
+  CHECK(pool.bytes() == SpringPool::kChunk * 4 * sizeof(double));
+  // Across chunks: entry kChunk is the first of the second chunk.
+  for (std::size_t s = 2; s <= SpringPool::kChunk; ++s) pool.put(pool.add(), entry_for(std::uint32_t(s)));
+  CHECK(pool.get(SpringPool::kChunk).u_s == entry_for(std::uint32_t(SpringPool::kChunk)).u_s);
+  CHECK(pool.get(a).u_s == e.u_s);
 }
 
 TEST_CASE("spring pool: carried across a rebuild, a reversed pair's sliding spring turns sign, the others do not",
@@ -138,19 +167,19 @@ TEST_CASE("spring pool: carried across a rebuild, a reversed pair's sliding spri
   pool.set_effects(kAll);
   old_list.slot = {pool.add()};
   const SpringEntry e = entry_for(3);
-  pool.entry[0] = e;
+  pool.put(0, e);
   fresh.start = {0, 1, 1};
   fresh.other = {1};
   carry_slots(old_list, fresh, {1, 0}, pool);
   REQUIRE(fresh.slot.size() == 1);
   REQUIRE(fresh.slot[0] == 0);
-  CHECK(pool.entry[0].u_s == -e.u_s);
-  CHECK(pool.entry[0].u_r == e.u_r);
-  CHECK(pool.entry[0].u_t == e.u_t);
+  CHECK(pool.get(0).u_s == -e.u_s);
+  CHECK(pool.get(0).u_r == e.u_r);
+  CHECK(pool.get(0).u_t == e.u_t);
   // Kept order: as it was (the sign already turned above stays turned).
   carry_slots(old_list, fresh, {0, 1}, pool);
   CHECK(fresh.slot[0] == 0);
-  CHECK(pool.entry[0].u_s == -e.u_s);
+  CHECK(pool.get(0).u_s == -e.u_s);
   // A pair with a particle the old list does not have holds nothing.
   fresh.start = {0, 1, 1, 1};
   fresh.other = {2};

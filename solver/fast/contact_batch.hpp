@@ -85,13 +85,13 @@ inline void pad_to_vectors(PairBatch& b) {
 // Where the lanes of a PairBatch read their state: the particle arrays, by
 // the lane's i and j, and the springs, by the lane's slot in the chunks of
 // the SpringPool (solver/spring_pool.hpp).
-// What a pair that holds no entry reads.
-inline constexpr SpringEntry kNoSprings{};
+// What a pair that holds no entry reads: zero springs, of any layout.
+alignas(64) inline constexpr double kNoSprings[8] = {};
 
 struct PairSources {
   const Vec3 *v, *w;
   const double *R, *inv_m;
-  const SpringEntry* const* springs;
+  const double* const* springs;  // SpringPool::table()
   // With a table of laws: each particle's material, and how many there are
   // (the law of materials a, b is entry a M + b).
   const std::uint8_t* material;
@@ -128,12 +128,13 @@ template <class EffectSet, bool kTable>
     }
     if constexpr (EffectSet::sliding || EffectSet::rolling || EffectSet::twisting) {
       // A pair that began to touch in this step holds no entry: zero springs.
+      constexpr SpringLayout L = SpringLayout::of(EffectSet::bits);
       const std::uint32_t s = b.slot[l];
-      const SpringEntry& u = s == kNoIndex ? kNoSprings
-                                           : src.springs[s >> ChunkedArray<SpringEntry>::kShift][s & ChunkedArray<SpringEntry>::kMask];
-      if constexpr (EffectSet::sliding) b.u_s.x[l] = u.u_s.x, b.u_s.y[l] = u.u_s.y, b.u_s.z[l] = u.u_s.z;
-      if constexpr (EffectSet::rolling) b.u_r.x[l] = u.u_r.x, b.u_r.y[l] = u.u_r.y, b.u_r.z[l] = u.u_r.z;
-      if constexpr (EffectSet::twisting) b.u_t[l] = u.u_t;
+      const double* const u =
+          s == kNoIndex ? kNoSprings : src.springs[s >> SpringPool::kShift] + (s & SpringPool::kMask) * L.size;
+      if constexpr (EffectSet::sliding) b.u_s.x[l] = u[L.sliding], b.u_s.y[l] = u[L.sliding + 1], b.u_s.z[l] = u[L.sliding + 2];
+      if constexpr (EffectSet::rolling) b.u_r.x[l] = u[L.rolling], b.u_r.y[l] = u[L.rolling + 1], b.u_r.z[l] = u[L.rolling + 2];
+      if constexpr (EffectSet::twisting) b.u_t[l] = u[L.twisting];
     }
     if constexpr (kTable) b.law[l] = src.material[i] * src.materials + src.material[j];
   }

@@ -403,7 +403,11 @@ void carry_slots(const PairList& old, PairList& fresh, const std::vector<std::ui
         fresh.slot[k] = s;
         // As in carry_history: only the sliding spring turns sign. Each
         // entry belongs to one pair, which no other chunk touches.
-        if (s != kNoIndex && reversed && pool.sliding) pool.entry[s].u_s = -pool.entry[s].u_s;
+        const unsigned at = pool.layout().sliding;
+        if (s != kNoIndex && reversed && at != SpringLayout::kOff) {
+          double* const u_s = pool.at(s) + at;
+          u_s[0] = -u_s[0], u_s[1] = -u_s[1], u_s[2] = -u_s[2];
+        }
       }
     }
   });

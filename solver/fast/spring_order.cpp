@@ -1,5 +1,6 @@
 #include "solver/fast/spring_order.hpp"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -16,7 +17,7 @@ constexpr std::uint32_t kOutOfPlace = 8;
 // runs on.
 void settle_capacity(SpringPool& pool) {
   const std::size_t need = std::size_t(pool.used) + pool.used / 8;
-  if (pool.entry.capacity() > need + need / 2 + ChunkedArray<SpringEntry>::kChunk) pool.reserve(need);
+  if (pool.capacity() > need + need / 2 + SpringPool::kChunk) pool.reserve(need);
 }
 
 // Any order: entry s goes to target[s] (live entries to their rank in
@@ -33,7 +34,7 @@ void order_by_cycles(PairList& fresh, SpringPool& pool) {
   for (std::uint32_t s = 0; s < pool.used; ++s)
     while (target[s] != s) {
       const std::uint32_t u = target[s];
-      std::swap(pool.entry[s], pool.entry[u]);
+      pool.swap(s, u);
       std::swap(target[s], target[u]);
     }
   pool.used = pool.ordered = live;
@@ -76,12 +77,13 @@ void order_springs(PairList& fresh, SpringPool& pool) {
   // overwritten before it is read). slot then holds the closed-up place,
   // or kAdded | the buffer's place.
   constexpr std::uint32_t kAdded = 0x80000000u;
-  std::vector<SpringEntry> buffer(added);
+  const std::size_t size = pool.layout().size;
+  std::vector<double> buffer(added * size);
   std::uint32_t c = 0, q = 0;
   for (std::uint32_t& s : fresh.slot) {
     if (s == kNoIndex) continue;
     if (s >= pool.ordered) {
-      buffer[q] = pool.entry[s];
+      std::copy_n(pool.at(s), size, buffer.data() + q * size);
       s = kAdded | q++;
     } else {
       if (c != s) pool.copy(c, s);
@@ -97,7 +99,7 @@ void order_springs(PairList& fresh, SpringPool& pool) {
       if (s == kNoIndex) continue;
       --t;
       if (s & kAdded)
-        pool.entry[t] = buffer[s & ~kAdded];
+        std::copy_n(buffer.data() + (s & ~kAdded) * size, size, pool.at(t));
       else if (s != t)
         pool.copy(t, s);
       s = t;

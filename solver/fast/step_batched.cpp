@@ -68,7 +68,7 @@ void FastPath::add_new_springs(World& w) {
   SpringPool& pool = w.springs_;
   for (const StepMachinery::NewSpring& n : all) {
     const std::uint32_t s = pool.add();
-    pool.entry[s] = n.springs;
+    pool.put(s, n.springs);
     w.pairs_.slot[n.k] = s;
   }
   all.clear();

@@ -162,9 +162,11 @@ void FastPath::step(World& w) {
     if constexpr (EffectSet::rotation) s.t.resize(B);
   }
   SpringPool& pool = w.springs_;
-  SpringEntry* const* const springs = pool.entry.table();
-  constexpr unsigned kShift = ChunkedArray<SpringEntry>::kShift;
-  constexpr std::size_t kMask = ChunkedArray<SpringEntry>::kMask;
+  double* const* const springs = pool.table();
+  constexpr unsigned kShift = SpringPool::kShift;
+  constexpr std::size_t kMask = SpringPool::kMask;
+  constexpr SpringLayout kLayout = SpringLayout::of(EffectSet::bits);
+  assert(pool.layout() == kLayout);
   const PairSources sources{p.v.data(), p.w.data(), p.R.data(), p.inv_m.data(), springs,
                             p.material.data(), std::uint32_t(w.material_count())};
   // One law, or a table of them (docs/physics.md section 4.4): decided
@@ -236,10 +238,16 @@ void FastPath::step(World& w) {
           if constexpr (kSprings) {
             const std::uint32_t e = batch.slot[l];
             if (e != kNoIndex) {
-              SpringEntry& u = springs[e >> kShift][e & kMask];
-              if constexpr (EffectSet::sliding) u.u_s = batch.u_s.get(l);
-              if constexpr (EffectSet::rolling) u.u_r = batch.u_r.get(l);
-              if constexpr (EffectSet::twisting) u.u_t = batch.u_t[l];
+              double* const u = springs[e >> kShift] + (e & kMask) * kLayout.size;
+              if constexpr (EffectSet::sliding) {
+                u[kLayout.sliding] = batch.u_s.x[l], u[kLayout.sliding + 1] = batch.u_s.y[l];
+                u[kLayout.sliding + 2] = batch.u_s.z[l];
+              }
+              if constexpr (EffectSet::rolling) {
+                u[kLayout.rolling] = batch.u_r.x[l], u[kLayout.rolling + 1] = batch.u_r.y[l];
+                u[kLayout.rolling + 2] = batch.u_r.z[l];
+              }
+              if constexpr (EffectSet::twisting) u[kLayout.twisting] = batch.u_t[l];
             } else {  // began to touch: an entry after the step (below, out of this loop)
               began[new_lanes++] = std::uint16_t(l);
             }
