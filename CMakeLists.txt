@@ -64,7 +64,7 @@ target_link_libraries(tinydem_render PUBLIC tinydem_solver ${OSMESA_LIBRARY} Thr
 # builders, scene_file, run, output, study, cli; the built-in scene files in
 # scenes/builtin/.
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*/*.cpp)
-list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/(cli/main|mesh/check)\\.cpp$")
+list(FILTER SCENES_SOURCES EXCLUDE REGEX ".*/scenes/(cli/[^/]*|mesh/check)\\.cpp$")
 # CGAL (header-only) only in scenes/mesh/check.cpp: its target adds -frounding-math
 # and its headers compile slowly, so it is a library of its own, linked privately.
 find_package(CGAL REQUIRED)
@@ -73,12 +73,18 @@ target_link_libraries(tinydem_mesh_check PUBLIC tinydem_solver PRIVATE CGAL::CGA
 add_library(tinydem_scenes STATIC ${SCENES_SOURCES})
 target_link_libraries(tinydem_scenes PUBLIC tinydem_render tinydem_solver tinydem_mesh_check tomlplusplus::tomlplusplus)
 target_compile_definitions(tinydem_scenes PUBLIC TINYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# The command line (scenes/cli/) parses its arguments with CLI11; its
-# commands.hpp does not include it, so nothing else needs it.
-target_link_libraries(tinydem_scenes PRIVATE CLI11::CLI11)
+# The command line (scenes/cli/), the top layer, parses its arguments with
+# CLI11; its commands.hpp does not include it, so nothing else needs it.
+# CLI11 is header-only and its headers are most of each command's compile
+# time: they are parsed once, into a precompiled header.
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/cli/*.cpp)
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/scenes/cli/main\\.cpp$")
+add_library(tinydem_cli STATIC ${CLI_SOURCES})
+target_link_libraries(tinydem_cli PUBLIC tinydem_scenes PRIVATE CLI11::CLI11)
+target_precompile_headers(tinydem_cli PRIVATE <CLI/CLI.hpp>)
 
 add_executable(tinydem ${CMAKE_SOURCE_DIR}/scenes/cli/main.cpp)
-target_link_libraries(tinydem PRIVATE tinydem_scenes CLI11::CLI11)
+target_link_libraries(tinydem PRIVATE tinydem_cli CLI11::CLI11)
 
 # tests/ (CTest is included near the top: CGAL's package would otherwise
 # define BUILD_TESTING OFF on a fresh configure, and ctest finds no tests)
@@ -87,7 +93,14 @@ if(TINYDEM_TESTS)
   include(Catch)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/stability/*.cpp ${CMAKE_SOURCE_DIR}/tests/course/*.cpp)
   add_executable(tinydem_tests ${TEST_SOURCES})
-  target_link_libraries(tinydem_tests PRIVATE tinydem_scenes Catch2::Catch2)
+  target_link_libraries(tinydem_tests PRIVATE tinydem_cli Catch2::Catch2)
+  # The test code itself is not what a test times or measures (the
+  # libraries keep their flags): -O1 compiles it in two thirds of the time
+  # of -O3. Without FMA contraction or fast-math, no level changes a
+  # floating-point result.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(tinydem_tests PRIVATE -O1)
+  endif()
   target_compile_definitions(tinydem_tests PRIVATE TINYDEM_BINARY="$<TARGET_FILE:tinydem>")
   # Catch2's single header, parsed once for every test file instead of once
   # each (tests/main.cpp, which defines CATCH_CONFIG_MAIN before it, apart).
@@ -124,20 +137,27 @@ endif()
 # libFuzzer targets for the readers (tests/fuzz/fuzz_*.cpp), Clang only:
 #   CXX=clang++ cmake -S . -B build-fuzz -DTINYDEM_FUZZ=ON -DTINYDEM_TESTS=OFF
 # (scripts/fuzz.sh does this and runs them). Every target above is compiled
-# with -fsanitize=fuzzer-no-link,address,undefined; the fuzz executables link
-# with -fsanitize=fuzzer,address,undefined. UBSan reports abort, so that the
-# fuzzer counts them as findings.
+# with -fsanitize=address,undefined, and the libraries that hold the readers
+# (tinydem_scenes, tinydem_mesh_check) with the fuzzer's coverage
+# instrumentation too (-fsanitize=fuzzer-no-link): the others gave it no
+# guidance and cost a tenth of the build and of the tests' run. The fuzz
+# executables link with -fsanitize=fuzzer,address,undefined. UBSan reports
+# abort, so that the fuzzer counts them as findings. Line tables (-g1) are
+# what the sanitizers' stack traces need.
 option(TINYDEM_FUZZ "Build the libFuzzer targets in tests/fuzz (needs Clang)" OFF)
 if(TINYDEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "TINYDEM_FUZZ=ON needs Clang: configure with CXX=clang++ (compiler here: ${CMAKE_CXX_COMPILER_ID})")
   endif()
-  set(TINYDEM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  set(TINYDEM_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   get_property(tinydem_fuzz_existing DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(t ${tinydem_fuzz_existing})
     get_target_property(tinydem_fuzz_type ${t} TYPE)
     if(tinydem_fuzz_type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
       target_compile_options(${t} PRIVATE ${TINYDEM_FUZZ_FLAGS})
+    endif()
+    if(t MATCHES "^tinydem_(scenes|mesh_check)$")
+      target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
     if(tinydem_fuzz_type STREQUAL "EXECUTABLE")
       target_link_options(${t} PRIVATE -fsanitize=address,undefined)
@@ -149,7 +169,7 @@ if(TINYDEM_FUZZ)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE tinydem_scenes)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-                                           -fno-omit-frame-pointer -g)
+                                           -fno-omit-frame-pointer -g1)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()
