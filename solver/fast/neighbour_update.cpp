@@ -206,14 +206,19 @@ void FastPath::build_blocks(World& w) {
   // then listed in block order), and the last block it reads.
   const std::uint32_t* const start = pairs.start.data();
   const std::uint32_t* const other = pairs.other.data();
-  // Every pair of new lists may hold springs (carried over) and its
-  // deferred slot is not zeroed: the first step erases each pair apart.
-  m.pair_held.resize(pairs.size());
+  // Without springs: no pair of new lists holds a deferred reaction (they
+  // are zeroed below). With springs, each pair's slot says it, and
+  // pair_held is not kept.
+  const bool springs = (w.config_.effects & (kSliding | kRolling | kTwisting)) != 0;
+  if (springs)
+    std::vector<StepMachinery::Held>().swap(m.pair_held);
+  else
+    m.pair_held.resize(pairs.size());
   StepMachinery::Held* const held = m.pair_held.data();
 #pragma omp parallel for schedule(static) if (std::int64_t(n) > kParallelMin)
   for (std::int64_t b = 0; b < std::int64_t(blocks); ++b) {
     const std::size_t lo = std::size_t(b) * B, hi = std::min(n, lo + B);
-    std::fill(held + start[lo], held + start[hi], StepMachinery::Held::maybe);
+    if (!springs) std::fill(held + start[lo], held + start[hi], StepMachinery::Held::no);
     std::uint32_t j_max = std::uint32_t(lo), cross = 0;
     for (std::uint32_t k = start[lo]; k < start[hi]; ++k) {
       j_max = std::max(j_max, other[k]);
@@ -254,7 +259,7 @@ void FastPath::build_blocks(World& w) {
   // resize, not assign: assign would reallocate to the exact size whenever
   // the count grows. Zeroed on both threads, each about the half of the
   // entries its blocks receive: a pair apart at the first step of the lists
-  // then adds nothing, written or not.
+  // then adds nothing, and the pair loop need not zero it.
   m.deferred_F.resize(target.size());
   m.deferred_T.resize((w.config_.effects & kRotation) ? target.size() : 0);
   const bool rotation = !m.deferred_T.empty();
@@ -363,8 +368,8 @@ World::Memory World::memory() const {
   for (const StepMachinery::ThreadScratch& t : s.thread_scratch) m.springs += bytes(t.new_springs);
   m.bins = bin_bytes(s.bins) + bin_bytes(s.element_bins);
   m.blocks = bytes(s.first_cross_pair) + bytes(s.deferred_of) + bytes(s.receiver) + bytes(s.first_deferred) +
-             bytes(s.deferred_F) + bytes(s.deferred_T) + bytes(s.mesh_rows) + bytes(s.mesh_row_gap) +
-             bytes(s.block_mesh_row);
+             bytes(s.deferred_F) + bytes(s.deferred_T) + bytes(s.pair_held) + bytes(s.mesh_rows) +
+             bytes(s.mesh_row_gap) + bytes(s.block_mesh_row);
   m.rebuild_scratch = bytes(pending_order_) + s.list_scratch.bytes();
   return m;
 }

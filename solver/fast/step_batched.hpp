@@ -52,7 +52,7 @@ struct PairLoop {
   Vec3 *deferred_F, *deferred_T;
   const PairImages& images;
   std::uint32_t* slot;        // each pair's springs in the SpringPool (PairList::slot)
-  StepMachinery::Held* held;  // StepMachinery::pair_held
+  StepMachinery::Held* held;  // StepMachinery::pair_held (runs without springs)
 };
 
 // The touching pairs of rows [cursor.i, hi) into batch, from pair cursor.k
@@ -66,8 +66,8 @@ struct PairLoop {
 // is written into the next free lane, and only a touching one advances the
 // count (the next candidate overwrites a lane left behind). A pair apart
 // gives up its springs' entry and has its deferred reaction zeroed only
-// when they may hold something (pair_held): at the step it separates, or
-// the first step of new lists; a branch that is nearly always not taken.
+// when they may hold something (its slot, or pair_held without springs):
+// at the step it separates; a branch that is nearly always not taken.
 template <class EffectSet, bool kPeriodic>
 [[gnu::always_inline]] inline bool collect_touching(const PairLoop& a, std::size_t hi, PairList& pairs,
                                                     PairCursor& cursor, PairBatch& batch) {

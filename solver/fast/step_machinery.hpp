@@ -43,14 +43,16 @@ struct StepMachinery {
   std::vector<std::uint32_t> receiver;          // entry -> the particle that receives it (ascending)
   std::vector<std::uint32_t> first_deferred;    // per block, the first entry its particles receive
   std::vector<Vec3> deferred_F, deferred_T;
-  // Per pair of the list: no when it holds no springs and its deferred
-  // reaction is known to be zero (it was apart at the last step), maybe when they may
-  // hold something (it touched at the last step, or the lists are new:
-  // build_blocks sets every pair to maybe). The pair loop erases a pair
-  // apart only when it is maybe, so that the erasing is a branch almost
-  // never taken (step_batched.hpp, collect_touching). An enum, not a char
-  // type: stores through a char may alias anything, and would make the
-  // pair loop reload its arrays after each one.
+  // Per pair of the list, in runs without springs: no when its deferred
+  // reaction is known to be zero (it was apart at the last step, or the
+  // lists are new: build_blocks zeroes every deferred reaction), maybe
+  // when it may hold one (it touched at the last step). The pair loop
+  // zeroes a pair apart only when it is maybe, so that the zeroing is a
+  // branch almost never taken (step_batched.hpp, collect_touching). With
+  // springs, the pair's slot in the pool says the same (an entry exactly
+  // when it touched at the last step), and this is empty. An enum, not a
+  // char type: stores through a char may alias anything, and would make
+  // the pair loop reload its arrays after each one.
   enum class Held : std::uint8_t { no, maybe };
   std::vector<Held> pair_held;
 
