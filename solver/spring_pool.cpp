@@ -19,10 +19,13 @@ void pool_from_pairs(PairList& pairs, SpringPool& pool, unsigned effects) {
     }
     return false;
   };
+  const SpringLayout& L = pool.layout();  // only the springs of the effects on count
+  auto on = [](unsigned at) { return at != SpringLayout::kOff; };
   pairs.slot.assign(P, kNoIndex);
   std::uint32_t live = 0;
   for (std::size_t k = 0; k < P; ++k)
-    if (bits(pairs.u_s, k) || bits(pairs.u_r, k) || bits(pairs.u_t, k))
+    if ((on(L.sliding) && bits(pairs.u_s, k)) || (on(L.rolling) && bits(pairs.u_r, k)) ||
+        (on(L.twisting) && bits(pairs.u_t, k)))
       pairs.slot[k] = live++;
   pool.reserve(live);
   for (std::size_t k = 0; k < P; ++k) {
