@@ -136,31 +136,34 @@ Rebound same_everywhere(const ImpactCase& ic) {
 
 }  // namespace
 
-TEST_CASE("spring flip: carried across a rebuild, the sliding spring turns sign with the pair, the others do not",
+// The sphere pairs' carry, where the sliding spring turns sign with a
+// reversed pair, is checked in test_spring_pool.cpp.
+TEST_CASE("spring flip: a mesh list carries each (particle, element) pair's springs across a rebuild, unturned",
           "[flip]") {
-  // Two particles whose indices swap: the old list has the pair as (0, 1),
-  // the new one as (0, 1) again, with new 0 = old 1.
+  // Old: particle 0 near element 2, particle 1 near element 5. New: the
+  // two particles swapped (new 0 = old 1), and new 0 near element 7 too.
   PairList old_list, fresh;
-  old_list.start = {0, 1, 1};
-  old_list.other = {1};
-  old_list.u_s = {{1e-6, -2e-6, 3e-6}};
-  old_list.u_r = {{4e-6, 5e-6, -6e-6}};
-  old_list.u_t = {7e-6};
-  fresh.start = {0, 1, 1};
-  fresh.other = {1};
+  old_list.start = {0, 1, 2};
+  old_list.other = {2, 5};
+  old_list.u_s = {{1e-6, -2e-6, 3e-6}, {8e-6, 9e-6, -1e-6}};
+  old_list.u_r = {{4e-6, 5e-6, -6e-6}, {-2e-6, 1e-6, 3e-6}};
+  old_list.u_t = {7e-6, -5e-6};
+  fresh.start = {0, 2, 3};
+  fresh.other = {5, 7, 2};
   fresh.size_history(kSliding | kRolling | kTwisting);
-  carry_history(old_list, fresh, {1, 0}, true);
-  CHECK(fresh.u_s[0] == -old_list.u_s[0]);
-  CHECK(fresh.u_r[0] == old_list.u_r[0]);
-  CHECK(fresh.u_t[0] == old_list.u_t[0]);
-  // Kept order: all as they were.
-  carry_history(old_list, fresh, {0, 1}, true);
-  CHECK(fresh.u_s[0] == old_list.u_s[0]);
-  CHECK(fresh.u_r[0] == old_list.u_r[0]);
-  CHECK(fresh.u_t[0] == old_list.u_t[0]);
-  // A wall contact (particle, element) never reverses.
-  carry_history(old_list, fresh, {0, 1}, false);
-  CHECK(fresh.u_s[0] == old_list.u_s[0]);
+  carry_history(old_list, fresh, {1, 0});
+  CHECK(fresh.u_s[0] == old_list.u_s[1]);  // (old 1, element 5), not negated
+  CHECK(fresh.u_r[0] == old_list.u_r[1]);
+  CHECK(fresh.u_t[0] == old_list.u_t[1]);
+  CHECK(fresh.u_s[1] == Vec3{});  // element 7: a new candidate, zero springs
+  CHECK(fresh.u_r[1] == Vec3{});
+  CHECK(fresh.u_t[1] == 0);
+  CHECK(fresh.u_s[2] == old_list.u_s[0]);  // (old 0, element 2)
+  CHECK(fresh.u_t[2] == old_list.u_t[0]);
+  // A particle the old list does not have holds nothing.
+  carry_history(old_list, fresh, {kNoIndex, 0});
+  CHECK(fresh.u_s[0] == Vec3{});
+  CHECK(fresh.u_s[2] == old_list.u_s[0]);
 }
 
 TEST_CASE("spring flip: an R/5R impact with spin rebounds alike whatever the scene order and the re-sorts",

@@ -354,8 +354,7 @@ std::uint32_t old_pair(const PairList& old, const PairList& fresh, const std::ve
 }
 }  // namespace
 
-void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
-                   bool symmetric) {
+void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index) {
   if (fresh.u_s.empty() && fresh.u_r.empty() && fresh.u_t.empty()) return;
   const bool s = !fresh.u_s.empty() && !old.u_s.empty();
   const bool r = !fresh.u_r.empty() && !old.u_r.empty();
@@ -368,12 +367,9 @@ void carry_history(const PairList& old, PairList& fresh, const std::vector<std::
         fresh.erase_history(k);
         if (oi == kNoIndex || (!s && !r && !t)) continue;
         bool reversed;
-        const std::uint32_t ko = old_pair(old, fresh, old_index, symmetric, oi, k, reversed);
+        const std::uint32_t ko = old_pair(old, fresh, old_index, false, oi, k, reversed);
         if (ko == kNoIndex) continue;
-        // The sliding spring integrates v_i - v_j at the contact and turns
-        // sign with the pair (docs/physics.md section 6.1); the rolling and
-        // twisting springs do not.
-        if (s) fresh.u_s[k] = reversed ? -old.u_s[ko] : old.u_s[ko];
+        if (s) fresh.u_s[k] = old.u_s[ko];
         if (r) fresh.u_r[k] = old.u_r[ko];
         if (t) fresh.u_t[k] = old.u_t[ko];
       }

@@ -53,14 +53,12 @@ void bin_elements(const CellGrid& grid, const Mesh& mesh, double r_max, double s
 void build_mesh_list(const CellBins& element_bins, const CellBins& particle_bins, const Particles& p,
                      const Mesh& mesh, double skin, PairList& out, ListScratch& scratch);
 
-// Sets the springs of fresh: those of pairs present in both lists are copied,
-// the others are zero. old_index maps a particle's
-// new index to its index in the old list (kNoIndex for a new particle);
-// symmetric: the old list stores (min, max) of particle indices; a pair
-// whose order the new indices reverse takes its sliding spring negated
-// (docs/physics.md section 6.1).
-void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index,
-                   bool symmetric);
+// Sets the springs of a mesh list, fresh, kept by pair: those of the
+// (particle, element) pairs present in both lists are copied, the others
+// are zero. old_index maps a particle's new index to its index in the old
+// list (kNoIndex for a new particle). A particle-element pair never turns
+// round, so no spring turns sign (as a sphere pair's may: carry_slots).
+void carry_history(const PairList& old, PairList& fresh, const std::vector<std::uint32_t>& old_index);
 
 // The same for the sphere pairs of a World, whose springs are in pool
 // (solver/spring_pool.hpp): fresh.slot from old.slot, a pair present in

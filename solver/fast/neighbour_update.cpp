@@ -168,7 +168,7 @@ void World::rebuild(bool sort) {
     std::swap(mesh_pairs_, m.old_mesh_pairs);
     build_mesh_list(m.element_bins, m.bins, particles_, mesh_, config_.skin, mesh_pairs_, m.list_scratch);
     mesh_pairs_.size_history(config_.effects);
-    carry_history(m.old_mesh_pairs, mesh_pairs_, old_index, false);
+    carry_history(m.old_mesh_pairs, mesh_pairs_, old_index);
     mesh_built_ = mesh_.elements;
   }
   mesh_dirty_ = false;
