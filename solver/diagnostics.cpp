@@ -95,12 +95,10 @@ std::vector<ContactReport> World::contacts() const {
         // Copies of the springs: the report changes nothing.
         const std::uint32_t slot = k < pairs_.slot.size() ? pairs_.slot[k] : kNoIndex;
         SpringEntry u = slot != kNoIndex ? springs_.get(slot) : SpringEntry{};
-        Vec3 &u_s = u.u_s, &u_r = u.u_r;
-        double& u_t = u.u_t;
         ContactSprings springs;
-        if constexpr (EffectSet::sliding) springs.u_s = &u_s;
-        if constexpr (EffectSet::rolling) springs.u_r = &u_r;
-        if constexpr (EffectSet::twisting) springs.u_t = &u_t;
+        if constexpr (EffectSet::sliding) springs.u_s = &u.u_s;
+        if constexpr (EffectSet::rolling) springs.u_r = &u.u_r;
+        if constexpr (EffectSet::twisting) springs.u_t = &u.u_t;
         const ContactResult r = contact_force<EffectSet>(g, law_between(i, j), p.v[i] - p.v[j], p.w[i], p.w[j], config_.dt, springs);
         report(i, p.id[j], -1, g, r.F);
       }

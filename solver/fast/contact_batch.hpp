@@ -132,9 +132,10 @@ template <class EffectSet, bool kTable>
       const std::uint32_t s = b.slot[l];
       const double* const u =
           s == kNoIndex ? kNoSprings : src.springs[s >> SpringPool::kShift] + (s & SpringPool::kMask) * L.size;
-      if constexpr (EffectSet::sliding) b.u_s.x[l] = u[L.sliding], b.u_s.y[l] = u[L.sliding + 1], b.u_s.z[l] = u[L.sliding + 2];
-      if constexpr (EffectSet::rolling) b.u_r.x[l] = u[L.rolling], b.u_r.y[l] = u[L.rolling + 1], b.u_r.z[l] = u[L.rolling + 2];
-      if constexpr (EffectSet::twisting) b.u_t[l] = u[L.twisting];
+      const SpringEntry e = L.load(u);
+      if constexpr (EffectSet::sliding) b.u_s.set(l, e.u_s);
+      if constexpr (EffectSet::rolling) b.u_r.set(l, e.u_r);
+      if constexpr (EffectSet::twisting) b.u_t[l] = e.u_t;
     }
     if constexpr (kTable) b.law[l] = src.material[i] * src.materials + src.material[j];
   }

@@ -399,10 +399,10 @@ void carry_slots(const PairList& old, PairList& fresh, const std::vector<std::ui
         fresh.slot[k] = s;
         // As in carry_history: only the sliding spring turns sign. Each
         // entry belongs to one pair, which no other chunk touches.
-        const unsigned at = pool.layout().sliding;
-        if (s != kNoIndex && reversed && at != SpringLayout::kOff) {
-          double* const u_s = pool.at(s) + at;
-          u_s[0] = -u_s[0], u_s[1] = -u_s[1], u_s[2] = -u_s[2];
+        if (s != kNoIndex && reversed) {
+          SpringEntry u = pool.get(s);
+          u.u_s = -u.u_s;  // zero, and not stored, without sliding
+          pool.put(s, u);
         }
       }
     }

@@ -216,6 +216,14 @@ void FastPath::step(World& w) {
         [[maybe_unused]] std::uint16_t began[kBatch];
         [[maybe_unused]] int new_lanes = 0;
         pad_to_vectors(batch);
+        // Lane l's advanced springs, of the effects on (the others zero).
+        [[maybe_unused]] auto lane_springs = [&](int l) {
+          SpringEntry u;
+          if constexpr (EffectSet::sliding) u.u_s = batch.u_s.get(l);
+          if constexpr (EffectSet::rolling) u.u_r = batch.u_r.get(l);
+          if constexpr (EffectSet::twisting) u.u_t = batch.u_t[l];
+          return u;
+        };
         if (table) {
           gather_lanes<LawEffects<EffectSet>, true>(batch, sources);
           contact_forces<LawEffects<EffectSet>, true>(batch, w.pair_laws_.data(), dt);
@@ -238,16 +246,7 @@ void FastPath::step(World& w) {
           if constexpr (kSprings) {
             const std::uint32_t e = batch.slot[l];
             if (e != kNoIndex) {
-              double* const u = springs[e >> kShift] + (e & kMask) * kLayout.size;
-              if constexpr (EffectSet::sliding) {
-                u[kLayout.sliding] = batch.u_s.x[l], u[kLayout.sliding + 1] = batch.u_s.y[l];
-                u[kLayout.sliding + 2] = batch.u_s.z[l];
-              }
-              if constexpr (EffectSet::rolling) {
-                u[kLayout.rolling] = batch.u_r.x[l], u[kLayout.rolling + 1] = batch.u_r.y[l];
-                u[kLayout.rolling + 2] = batch.u_r.z[l];
-              }
-              if constexpr (EffectSet::twisting) u[kLayout.twisting] = batch.u_t[l];
+              kLayout.store(springs[e >> kShift] + (e & kMask) * kLayout.size, lane_springs(l));
             } else {  // began to touch: an entry after the step (below, out of this loop)
               began[new_lanes++] = std::uint16_t(l);
             }
@@ -256,11 +255,7 @@ void FastPath::step(World& w) {
         if constexpr (kSprings)
           for (int q = 0; q < new_lanes; ++q) {
             const int l = began[q];
-            StepMachinery::NewSpring n{batch.k[l], {}};
-            if constexpr (EffectSet::sliding) n.springs.u_s = batch.u_s.get(l);
-            if constexpr (EffectSet::rolling) n.springs.u_r = batch.u_r.get(l);
-            if constexpr (EffectSet::twisting) n.springs.u_t = batch.u_t[l];
-            scratch.new_springs.push_back(n);
+            scratch.new_springs.push_back({batch.k[l], lane_springs(l)});
           }
         batch.count = 0;
       };
