@@ -2,6 +2,8 @@
 // BlockReaders (solver/fast/block_readers.hpp): blocks finished in any order, on
 // any number of threads, are each advanced exactly once, never before every
 // block that reads them has finished, and all of them by the end.
+// BlockHandoff (solver/fast/block_handoff.hpp): with the two, each block is
+// integrated exactly once, after its last reader, by the thread that took it.
 // BlockQueue (solver/fast/block_queue.hpp): every block is handed out exactly
 // once, a thread alone runs its own run first, in order, and the runs of
 // threads that never come are taken by the others.
@@ -13,9 +15,11 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include "solver/fast/block_handoff.hpp"
 #include "solver/fast/block_queue.hpp"
 #include "solver/fast/block_readers.hpp"
 
+using tinydem::BlockHandoff;
 using tinydem::BlockQueue;
 using tinydem::BlockReaders;
 
@@ -229,5 +233,69 @@ TEST_CASE("block readers: a copy has the same reads", "[readers]") {
     Check c(blocks);
     for (std::size_t a = 0; a < blocks; ++a) finish(*readers, last_read, c, a);
     require_each_once(c, *readers);
+  }
+}
+
+TEST_CASE("block handoff: each block is integrated once, after its last reader, by the thread that took it",
+          "[handoff]") {
+  const std::size_t blocks = 500;
+  BlockQueue queue;
+  BlockHandoff handoff;
+  for (int threads : {1, 2, 4}) {
+    int handed_over_in_all = 0;
+    for (int round = 0; round < 8; ++round) {
+      const std::vector<std::uint32_t> last_read = random_reads(blocks, 1 + 3 * (round % 3), unsigned(round));
+      BlockReaders readers;
+      readers.set(last_read);
+      readers.reset();
+      queue.reset(blocks, std::size_t(threads));
+      handoff.reset(blocks);
+      std::vector<std::atomic<int>> finished(blocks), integrated(blocks), taken_by(blocks), integrated_by(blocks);
+      std::atomic<int> early{0}, handed_over{0}, left_waiting{0};
+#pragma omp parallel num_threads(threads)
+      {
+        const std::size_t me = std::size_t(omp_get_thread_num());
+        std::vector<std::uint32_t> awaiting;
+        auto integrate = [&](std::size_t a) {
+          for (std::size_t r = 0; r <= a; ++r)
+            if (last_read[r] >= a && !finished[r].load()) early.fetch_add(1);
+          integrated[a].fetch_add(1);
+          integrated_by[a].store(int(me));
+        };
+        std::size_t b;
+        while (queue.next(me, b)) {
+          handoff.take(b, me);
+          taken_by[b].store(int(me));
+          // Uneven work, so that the threads drift apart.
+          volatile double sink = 0;
+          for (int k = 0; k < int((b * 7919 + std::size_t(round) * 104729) % 97) * 20; ++k) sink = sink + k;
+          finished[b].store(1);
+          bool b_integrated = false;
+          readers.finished(b, [&](std::size_t a) {
+            if (!handoff.ready(a, me)) {
+              handed_over.fetch_add(1);
+              return;
+            }
+            integrate(a);
+            b_integrated = b_integrated || a == b;
+          });
+          if (!b_integrated) awaiting.push_back(std::uint32_t(b));
+          handoff.integrate_handed_over(awaiting, integrate);
+        }
+        handoff.finish(awaiting, integrate);
+        if (!awaiting.empty()) left_waiting.fetch_add(1);  // Catch2's checks are not thread-safe
+      }
+      REQUIRE(left_waiting.load() == 0);
+      REQUIRE(readers.complete());
+      REQUIRE(early.load() == 0);
+      for (std::size_t a = 0; a < blocks; ++a) {
+        REQUIRE(integrated[a].load() == 1);
+        REQUIRE(integrated_by[a].load() == taken_by[a].load());
+      }
+      // One thread finishes every last reader itself; several hand some over.
+      if (threads == 1) REQUIRE(handed_over.load() == 0);
+      handed_over_in_all += handed_over.load();
+    }
+    if (threads > 1) REQUIRE(handed_over_in_all > 0);
   }
 }

@@ -2,10 +2,10 @@
 // one pass over fixed blocks of particles, on threads. The touching pairs
 // of each block are gathered into batches for the vectorised kernel
 // (contact_batch.hpp) and their results added in pair order, so the sums
-// are those of compute_forces. A block is integrated as soon as every block
-// that reads its particles as partners has its forces (BlockReaders), by
-// the thread that finished the last of them, while its forces are still in
-// that core's cache. Each thread takes its own run of consecutive blocks,
+// are those of compute_forces. A block is integrated once every block that
+// reads its particles as partners has its forces (BlockReaders), by the
+// thread that computed its forces (BlockHandoff), so that its particles
+// stay in that core's cache. Each thread takes its own run of consecutive blocks,
 // the same from step to step, so that a block's state mostly stays with one
 // core, and then helps with what is left of the others (BlockQueue). A
 // block whose other readers are all done when it starts is integrated
@@ -188,23 +188,37 @@ void FastPath::step(World& w) {
 
   BlockQueue& queue = m.block_queue;
   queue.rebalance(std::size_t(std::max<std::int64_t>(blocks, 0)), threads);
+  BlockHandoff& handoff = m.block_handoff;
+  handoff.reset(std::size_t(std::max<std::int64_t>(blocks, 0)));
 #pragma omp parallel if (parallel_step(w, blocks))
   {
     const std::size_t me = std::size_t(omp_get_thread_num());
     StepMachinery::ThreadScratch& scratch = m.thread_scratch[me];
+    // This thread's blocks that wait for readers on other threads: it
+    // integrates them once handed over, from the forces in force_.
+    std::vector<std::uint32_t>& awaiting = scratch.awaiting;
+    awaiting.clear();
+    auto integrate_handed_over = [&](std::size_t a) {
+      integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());
+    };
     std::size_t b;
     while (queue.next(me, b)) {
+      handoff.take(b, me);
       const std::size_t lo = b * B, hi = std::min(n, lo + B);
       // Only b itself left to read b: this thread integrates b right after its forces.
       const bool integrate_here = readers.pending(b) == 1;
       // Both indexed by particle: the scratch's first entry is particle lo's.
       Vec3* const f = integrate_here ? scratch.f.data() - lo : w.force_.data();
       Vec3* const t = !EffectSet::rotation ? nullptr : integrate_here ? scratch.t.data() - lo : w.torque_.data();
+      bool b_integrated = false;
       auto integrate = [&](std::size_t a) {
-        if (a == b)
+        if (!handoff.ready(a, me)) return;  // handed over to its owner
+        if (a == b) {
           integrate_block_number<MotionEffects<EffectSet>>(w, a, f, t);
-        else
-          integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());  // a waited for b: its forces are in force_
+          b_integrated = true;
+        } else {  // a waited for b: its forces are in force_
+          integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());
+        }
       };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
@@ -274,7 +288,10 @@ void FastPath::step(World& w) {
       // no pair after particle i's own row adds to f[i].
       if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(w, b, f, t);
       readers.finished(b, integrate);
+      if (!b_integrated) awaiting.push_back(std::uint32_t(b));
+      handoff.integrate_handed_over(awaiting, integrate_handed_over);
     }
+    handoff.finish(awaiting, integrate_handed_over);
   }
   assert(readers.complete());
   if constexpr (kSprings) add_new_springs(w);

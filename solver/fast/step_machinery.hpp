@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/fast/block_handoff.hpp"
 #include "solver/fast/block_queue.hpp"
 #include "solver/fast/block_readers.hpp"
 #include "solver/fast/cell_grid.hpp"
@@ -58,6 +59,7 @@ struct StepMachinery {
 
   BlockReaders block_readers;  // which blocks read which: a block is integrated after its last reader
   BlockQueue block_queue;      // which thread force-computes which block
+  BlockHandoff block_handoff;  // which thread integrates which block: the one that computed its forces
   // One per thread, a cache line apart: the extremes of its particles'
   // motion, and the force and torque of the block it is on when that block
   // is integrated by this thread right after its forces. These stay in the
@@ -74,6 +76,7 @@ struct StepMachinery {
     MotionTally tally;
     std::vector<Vec3> f, t;
     std::vector<NewSpring> new_springs;
+    std::vector<std::uint32_t> awaiting;  // blocks it took, not yet integrated
   };
   std::vector<ThreadScratch> thread_scratch;
 
