@@ -242,7 +242,6 @@ TEST_CASE("block handoff: each block is integrated once, after its last reader, 
   BlockQueue queue;
   BlockHandoff handoff;
   for (int threads : {1, 2, 4}) {
-    int handed_over_in_all = 0;
     for (int round = 0; round < 8; ++round) {
       const std::vector<std::uint32_t> last_read = random_reads(blocks, 1 + 3 * (round % 3), unsigned(round));
       BlockReaders readers;
@@ -292,10 +291,58 @@ TEST_CASE("block handoff: each block is integrated once, after its last reader, 
         REQUIRE(integrated[a].load() == 1);
         REQUIRE(integrated_by[a].load() == taken_by[a].load());
       }
-      // One thread finishes every last reader itself; several hand some over.
+      // One thread finishes every last reader itself.
       if (threads == 1) REQUIRE(handed_over.load() == 0);
-      handed_over_in_all += handed_over.load();
     }
-    if (threads > 1) REQUIRE(handed_over_in_all > 0);
   }
+}
+
+TEST_CASE("block handoff: two threads taking turns, a block whose last reader is the other's waits for its owner",
+          "[handoff]") {
+  // Thread 0 takes two blocks for each of thread 1's, one block per turn,
+  // each finished in its turn: the same steps on every run.
+  const std::size_t blocks = 40;
+  const std::vector<std::uint32_t> last_read = random_reads(blocks, 4, 3);
+  BlockReaders readers;
+  readers.set(last_read);
+  readers.reset();
+  BlockQueue queue;
+  queue.reset(blocks, 2);
+  BlockHandoff handoff;
+  handoff.reset(blocks);
+  std::vector<int> taken_by(blocks, -1), integrated_by(blocks, -1), finished(blocks, 0);
+  std::vector<std::uint32_t> awaiting[2];
+  int handed_over = 0, early = 0;
+  auto integrate_on = [&](std::size_t t) {
+    return [&, t](std::size_t a) {
+      for (std::size_t r = 0; r <= a; ++r) early += last_read[r] >= a && !finished[r];
+      REQUIRE(integrated_by[a] == -1);
+      integrated_by[a] = int(t);
+    };
+  };
+  bool more[2] = {true, true};
+  for (int turn = 0; more[0] || more[1]; ++turn) {
+    const std::size_t t = turn % 3 == 2 ? 1 : 0;
+    std::size_t b;
+    more[t] = more[t] && queue.next(t, b);
+    if (!more[t]) continue;
+    handoff.take(b, t);
+    taken_by[b] = int(t);
+    finished[b] = 1;
+    bool b_integrated = false;
+    readers.finished(b, [&](std::size_t a) {
+      if (!handoff.ready(a, t)) {
+        ++handed_over;
+        return;
+      }
+      integrate_on(t)(a);
+      b_integrated = b_integrated || a == b;
+    });
+    if (!b_integrated) awaiting[t].push_back(std::uint32_t(b));
+    handoff.integrate_handed_over(awaiting[t], integrate_on(t));
+  }
+  for (std::size_t t : {0, 1}) handoff.finish(awaiting[t], integrate_on(t));
+  REQUIRE(handed_over > 0);
+  REQUIRE(early == 0);
+  for (std::size_t a = 0; a < blocks; ++a) REQUIRE(integrated_by[a] == taken_by[a]);
 }
