@@ -263,22 +263,18 @@ TEST_CASE("block handoff: each block is integrated once, after its last reader, 
         };
         std::size_t b;
         while (queue.next(me, b)) {
-          handoff.take(b, me);
+          handoff.take(b, me, awaiting);
           taken_by[b].store(int(me));
           // Uneven work, so that the threads drift apart.
           volatile double sink = 0;
           for (int k = 0; k < int((b * 7919 + std::size_t(round) * 104729) % 97) * 20; ++k) sink = sink + k;
           finished[b].store(1);
-          bool b_integrated = false;
           readers.finished(b, [&](std::size_t a) {
-            if (!handoff.ready(a, me)) {
+            if (handoff.ready(a, me))
+              integrate(a);
+            else
               handed_over.fetch_add(1);
-              return;
-            }
-            integrate(a);
-            b_integrated = b_integrated || a == b;
           });
-          if (!b_integrated) awaiting.push_back(std::uint32_t(b));
           handoff.integrate_handed_over(awaiting, integrate);
         }
         handoff.finish(awaiting, integrate);
@@ -326,19 +322,15 @@ TEST_CASE("block handoff: two threads taking turns, a block whose last reader is
     std::size_t b;
     more[t] = more[t] && queue.next(t, b);
     if (!more[t]) continue;
-    handoff.take(b, t);
+    handoff.take(b, t, awaiting[t]);
     taken_by[b] = int(t);
     finished[b] = 1;
-    bool b_integrated = false;
     readers.finished(b, [&](std::size_t a) {
-      if (!handoff.ready(a, t)) {
+      if (handoff.ready(a, t))
+        integrate_on(t)(a);
+      else
         ++handed_over;
-        return;
-      }
-      integrate_on(t)(a);
-      b_integrated = b_integrated || a == b;
     });
-    if (!b_integrated) awaiting[t].push_back(std::uint32_t(b));
     handoff.integrate_handed_over(awaiting[t], integrate_on(t));
   }
   for (std::size_t t : {0, 1}) handoff.finish(awaiting[t], integrate_on(t));

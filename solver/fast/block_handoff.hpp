@@ -11,9 +11,8 @@
 // the block's own particles only, and the step's tallies are extremes.
 //
 // In the loop, per thread t, with `awaiting` its own list:
-//   take(b, t) when t takes block b;
+//   take(b, t, awaiting) when t takes block b;
 //   ready(a, t) from BlockReaders::finished: true when t integrates a now;
-//   b onto `awaiting` when its own finish did not make it ready;
 //   integrate_handed_over(awaiting, integrate) after each block, and
 //   finish(awaiting, integrate) when no block is left to take.
 #pragma once
@@ -41,9 +40,13 @@ class BlockHandoff {
     }
     for (std::size_t b = 0; b < blocks; ++b) blocks_[b].state.store(kWaiting, std::memory_order_relaxed);
   }
-  // Thread t took block b. b's last reader sees it: b's own finish, after
-  // this, is one of its readers, and BlockReaders::finished orders them.
-  void take(std::size_t b, std::size_t t) { blocks_[b].owner = std::uint32_t(t); }
+  // Thread t took block b, which waits in t's list until it is integrated.
+  // b's last reader sees the owner: b's own finish, after this, is one of
+  // its readers, and BlockReaders::finished orders them.
+  void take(std::size_t b, std::size_t t, std::vector<std::uint32_t>& awaiting) {
+    blocks_[b].owner = std::uint32_t(t);
+    awaiting.push_back(std::uint32_t(b));
+  }
   // Block a's last reader finished on thread t: true when t owns a (and
   // integrates it now); otherwise a is handed over to its owner.
   bool ready(std::size_t a, std::size_t t) {

@@ -194,31 +194,29 @@ void FastPath::step(World& w) {
   {
     const std::size_t me = std::size_t(omp_get_thread_num());
     StepMachinery::ThreadScratch& scratch = m.thread_scratch[me];
-    // This thread's blocks that wait for readers on other threads: it
-    // integrates them once handed over, from the forces in force_.
+    // The blocks this thread took and has not integrated yet; those that
+    // wait for readers on other threads are integrated once handed over.
     std::vector<std::uint32_t>& awaiting = scratch.awaiting;
     awaiting.clear();
-    auto integrate_handed_over = [&](std::size_t a) {
+    // A block integrated after its forces were done: they are in force_.
+    auto integrate_from_force_ = [&](std::size_t a) {
       integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());
     };
     std::size_t b;
     while (queue.next(me, b)) {
-      handoff.take(b, me);
+      handoff.take(b, me, awaiting);
       const std::size_t lo = b * B, hi = std::min(n, lo + B);
       // Only b itself left to read b: this thread integrates b right after its forces.
       const bool integrate_here = readers.pending(b) == 1;
       // Both indexed by particle: the scratch's first entry is particle lo's.
       Vec3* const f = integrate_here ? scratch.f.data() - lo : w.force_.data();
       Vec3* const t = !EffectSet::rotation ? nullptr : integrate_here ? scratch.t.data() - lo : w.torque_.data();
-      bool b_integrated = false;
       auto integrate = [&](std::size_t a) {
         if (!handoff.ready(a, me)) return;  // handed over to its owner
-        if (a == b) {
+        if (a == b)
           integrate_block_number<MotionEffects<EffectSet>>(w, a, f, t);
-          b_integrated = true;
-        } else {  // a waited for b: its forces are in force_
-          integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());
-        }
+        else
+          integrate_from_force_(a);  // a waited for b
       };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
@@ -288,10 +286,9 @@ void FastPath::step(World& w) {
       // no pair after particle i's own row adds to f[i].
       if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(w, b, f, t);
       readers.finished(b, integrate);
-      if (!b_integrated) awaiting.push_back(std::uint32_t(b));
-      handoff.integrate_handed_over(awaiting, integrate_handed_over);
+      handoff.integrate_handed_over(awaiting, integrate_from_force_);
     }
-    handoff.finish(awaiting, integrate_handed_over);
+    handoff.finish(awaiting, integrate_from_force_);
   }
   assert(readers.complete());
   if constexpr (kSprings) add_new_springs(w);

@@ -76,7 +76,7 @@ struct StepMachinery {
     MotionTally tally;
     std::vector<Vec3> f, t;
     std::vector<NewSpring> new_springs;
-    std::vector<std::uint32_t> awaiting;  // blocks it took, not yet integrated
+    std::vector<std::uint32_t> awaiting;  // blocks it took, not yet integrated (BlockHandoff)
   };
   std::vector<ThreadScratch> thread_scratch;
 
