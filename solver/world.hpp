@@ -285,7 +285,8 @@ class World {
   // pair whose j lies in a later block than i adds its reaction to j after
   // j's own contacts and mesh forces.
   std::size_t block_size_ = 512;
-  // Force and torque of each particle in the step.
+  // The plain path's force and torque of each particle in the step (the
+  // fast path sums them per block: solver/fast/step_batched.hpp).
   std::vector<Vec3> force_, torque_;
   // The plain path's reactions of pairs whose j lies in a later block, by pair.
   std::vector<Vec3> later_reaction_F_, later_reaction_T_;

@@ -38,8 +38,6 @@ void World::restore(const WorldState& s) {
   if (particles_.material.size() != particles_.size()) particles_.material.assign(particles_.size(), 0);  // a state without them: all of material 0
   for (std::uint8_t m : particles_.material)
     if (m >= material_count()) throw std::invalid_argument("World::restore: a particle of a material the World does not have");
-  force_.assign(particles_.size(), Vec3{});
-  torque_.assign(particles_.size(), Vec3{});
   pairs_ = s.pairs;
   pool_from_pairs(pairs_, springs_, config_.effects);
   mesh_pairs_ = s.mesh_pairs;

@@ -182,9 +182,6 @@ void World::rebuild(bool sort) {
   for (std::int64_t i = 0; i < std::int64_t(n); ++i) x_built_[i] = particles_.x[i], escaped_[i] = 0;
   m.moved_exact = m.pairs_moved_exact = m.drift = 0;
   moved_ = 0;
-  // Their values do not matter: each step zeroes them before use.
-  force_.resize(n);
-  torque_.resize((config_.effects & kRotation) ? n : 0);
   FastPath::build_blocks(*this);
   if (config_.effects & kMesh) FastPath::mesh_row_gaps(*this);
   need_rebuild_ = false;
@@ -358,7 +355,7 @@ World::Memory World::memory() const {
   const StepMachinery& s = *machinery_;
   Memory m;
   m.particles = bytes(particles_.x) + bytes(particles_.v) + bytes(particles_.w) + bytes(particles_.q) + bytes(particles_.R) + bytes(particles_.inv_m) +
-                bytes(particles_.inv_I) + bytes(particles_.id) + bytes(force_) + bytes(torque_) + bytes(later_reaction_F_) + bytes(later_reaction_T_) + bytes(x_built_) + bytes(escaped_);
+                bytes(particles_.inv_I) + bytes(particles_.id) + bytes(force_) + bytes(torque_) + s.late.bytes() + bytes(later_reaction_F_) + bytes(later_reaction_T_) + bytes(x_built_) + bytes(escaped_);
   for (const StepMachinery::ThreadScratch& t : s.thread_scratch) m.particles += bytes(t.f) + bytes(t.t);
   for (const PairList* l : {&pairs_, &mesh_pairs_, &s.old_pairs, &s.old_mesh_pairs}) {
     m.pair_lists += list_bytes(*l);

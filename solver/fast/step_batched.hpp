@@ -10,9 +10,9 @@
 // core, and then helps with what is left of the others (BlockQueue). A
 // block whose other readers are all done when it starts is integrated
 // right after its forces, by the same thread: its forces are summed in that
-// thread's scratch (which stays in cache) instead of the whole-world force
-// arrays (which, at 100,000 particles, go out to memory and back every
-// step).
+// thread's scratch (which stays in cache) instead of whole-world arrays
+// (which, at 100,000 particles, would go out to memory and back every
+// step); only a block that waits keeps them in LateForces.
 // This header holds the step's templates; step_batched.cpp the rest, and
 // the step_family_*.cpp files compile the step for the effect sets of
 // one family each (FastPath::step_family).
@@ -161,6 +161,8 @@ void FastPath::step(World& w) {
     s.f.resize(B);
     if constexpr (EffectSet::rotation) s.t.resize(B);
   }
+  LateForces& late = m.late;
+  late.reset(std::size_t(std::max<std::int64_t>(blocks, 0)), B, EffectSet::rotation, threads);
   SpringPool& pool = w.springs_;
   double* const* const springs = pool.table();
   constexpr unsigned kShift = SpringPool::kShift;
@@ -198,9 +200,13 @@ void FastPath::step(World& w) {
     // wait for readers on other threads are integrated once handed over.
     std::vector<std::uint32_t>& awaiting = scratch.awaiting;
     awaiting.clear();
-    // A block integrated after its forces were done: they are in force_.
-    auto integrate_from_force_ = [&](std::size_t a) {
-      integrate_block_number<MotionEffects<EffectSet>>(w, a, w.force_.data(), w.torque_.data());
+    // A block integrated after its forces were done: they are in its slab
+    // of late (both arrays indexed by particle: the slab's first entry is
+    // the block's first particle's).
+    auto integrate_late = [&](std::size_t a) {
+      Vec3* const t = EffectSet::rotation ? late.T(a) - a * B : nullptr;
+      integrate_block_number<MotionEffects<EffectSet>>(w, a, late.F(a) - a * B, t);
+      late.free(a, me);
     };
     std::size_t b;
     while (queue.next(me, b)) {
@@ -208,15 +214,17 @@ void FastPath::step(World& w) {
       const std::size_t lo = b * B, hi = std::min(n, lo + B);
       // Only b itself left to read b: this thread integrates b right after its forces.
       const bool integrate_here = readers.pending(b) == 1;
-      // Both indexed by particle: the scratch's first entry is particle lo's.
-      Vec3* const f = integrate_here ? scratch.f.data() - lo : w.force_.data();
-      Vec3* const t = !EffectSet::rotation ? nullptr : integrate_here ? scratch.t.data() - lo : w.torque_.data();
+      // Otherwise b's sums wait in a slab of late.
+      if (!integrate_here) late.take(b, me);
+      // Both indexed by particle: the first entry is particle lo's.
+      Vec3* const f = (integrate_here ? scratch.f.data() : late.F(b)) - lo;
+      Vec3* const t = !EffectSet::rotation ? nullptr : (integrate_here ? scratch.t.data() : late.T(b)) - lo;
       auto integrate = [&](std::size_t a) {
         if (!handoff.ready(a, me)) return;  // handed over to its owner
-        if (a == b)
+        if (a == b && integrate_here)
           integrate_block_number<MotionEffects<EffectSet>>(w, a, f, t);
         else
-          integrate_from_force_(a);  // a waited for b
+          integrate_late(a);  // a waited for b, or b for another thread's block
       };
       for (std::size_t i = lo; i < hi; ++i) {
         f[i] = {};
@@ -286,9 +294,9 @@ void FastPath::step(World& w) {
       // no pair after particle i's own row adds to f[i].
       if constexpr (EffectSet::mesh) mesh_forces_batched<EffectSet>(w, b, f, t);
       readers.finished(b, integrate);
-      handoff.integrate_handed_over(awaiting, integrate_from_force_);
+      handoff.integrate_handed_over(awaiting, integrate_late);
     }
-    handoff.finish(awaiting, integrate_from_force_);
+    handoff.finish(awaiting, integrate_late);
   }
   assert(readers.complete());
   if constexpr (kSprings) add_new_springs(w);

@@ -11,6 +11,7 @@
 #include "solver/fast/block_readers.hpp"
 #include "solver/fast/cell_grid.hpp"
 #include "solver/fast/integrator_lanes.hpp"
+#include "solver/fast/late_forces.hpp"
 #include "solver/fast/neighbor_list.hpp"
 #include "solver/pair_list.hpp"
 #include "solver/spring_pool.hpp"
@@ -60,6 +61,7 @@ struct StepMachinery {
   BlockReaders block_readers;  // which blocks read which: a block is integrated after its last reader
   BlockQueue block_queue;      // which thread force-computes which block
   BlockHandoff block_handoff;  // which thread integrates which block: the one that computed its forces
+  LateForces late;             // the sums of the blocks that wait for a reader on another thread
   // One per thread, a cache line apart: the extremes of its particles'
   // motion, and the force and torque of the block it is on when that block
   // is integrated by this thread right after its forces. These stay in the
