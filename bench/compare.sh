@@ -389,7 +389,8 @@ awk -F'\t' -v steps="$steps" -v repeats="$repeats" '
     if (("bed", "100k", "tinydem", 2) in hi) {
       printf "\n2-thread speed-up at %d spheres (best of each): settling %.2f, bed %.2f\n", n["100k"],
              hi["settle", "100k", "tinydem", 2] / hi["settle", "100k", "tinydem", 1], hi["bed", "100k", "tinydem", 2] / hi["bed", "100k", "tinydem", 1]
-      printf "peak resident set at %d spheres: %.1f MB, %.0f bytes per particle (whole process, 1 thread)\n", n["100k"], rss["100k", 1] / 1e6, rss["100k", 1] / n["100k"]
+      printf "peak resident set at %d spheres: %.1f MB, %.0f bytes per particle (whole process, 1 thread); %.1f MB, %.0f bytes (2 threads)\n", n["100k"],
+             rss["100k", 1] / 1e6, rss["100k", 1] / n["100k"], rss["100k", 2] / 1e6, rss["100k", 2] / n["100k"]
     }
   }' "$results"
 awk -F'\t' -v lattice="$big_lattice" '
