@@ -2,10 +2,11 @@
 // forces (step_batched.hpp): a block that another thread still reads keeps
 // its sums here until its last reader is done. Such a block takes a slab
 // of a block's size, the last one its thread freed or else one never
-// used, and its thread frees it once it has integrated the block. The storage has room for every block but is
-// never cleared, and the system gives a page memory only once something is
-// written to it: only as many slabs as blocks ever waited at once take
-// memory. On one thread no block waits.
+// used, and its thread frees it once it has integrated the block. The
+// storage has room for every block but is never cleared, and the system
+// gives a page memory only once something is written to it: only as many
+// slabs as blocks ever waited at once take memory. On one thread no block
+// waits.
 #pragma once
 #include <algorithm>
 #include <atomic>
